@@ -1,0 +1,3 @@
+from clothsim.cli.main import main
+
+raise SystemExit(main())

@@ -1,0 +1,1 @@
+"""The ``clothsim`` command line."""

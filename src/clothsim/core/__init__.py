@@ -1,0 +1,1 @@
+"""Array aliases, small linear-algebra helpers and the error types every layer shares."""

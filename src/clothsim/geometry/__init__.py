@@ -1,0 +1,1 @@
+"""Meshes, builders, spring stencils, pin selectors and signed-distance colliders."""

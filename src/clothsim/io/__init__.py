@@ -1,0 +1,1 @@
+"""Scene files, outputs and exporters: everything that touches the file system."""

@@ -1,0 +1,58 @@
+"""trajectory.npz: the positions of every frame, the format tests, metrics and other tools read."""
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from clothsim.io.atomic import atomic_write
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A finished (or partial) run.
+
+    Attributes:
+        x: Positions [m] of the initial state and after each frame, shape (frames + 1, N, 3), float32.
+        t: Time of each state [s], shape (frames + 1,).
+        triangles: Vertex indices, shape (T, 3), int32.
+        x_rest: Rest positions [m], shape (N, 3).
+        uv: Texture coordinates, shape (N, 2).
+        scene: The fully resolved scene as TOML text.
+    """
+
+    x: np.ndarray
+    t: np.ndarray
+    triangles: np.ndarray
+    x_rest: np.ndarray
+    uv: np.ndarray
+    scene: str
+
+    @property
+    def frame_count(self) -> int:
+        """Frames simulated: one less than the number of states."""
+        return len(self.x) - 1
+
+
+def write_trajectory(path: str | Path, trajectory: Trajectory) -> Path:
+    """Write ``trajectory`` to ``path`` (npz) atomically and return the path."""
+    with atomic_write(path, "wb") as stream:
+        np.savez_compressed(
+            stream,
+            x=trajectory.x.astype(np.float32),
+            t=trajectory.t.astype(np.float64),
+            triangles=trajectory.triangles.astype(np.int32),
+            x_rest=trajectory.x_rest,
+            uv=trajectory.uv,
+            scene=np.array(trajectory.scene),
+        )
+    return Path(path)
+
+
+def read_trajectory(path: str | Path) -> Trajectory:
+    """Read a trajectory.npz written by ``write_trajectory``."""
+    with np.load(path, allow_pickle=False) as data:
+        return Trajectory(
+            x=data["x"], t=data["t"], triangles=data["triangles"], x_rest=data["x_rest"],
+            uv=data["uv"], scene=str(data["scene"]),
+        )  # fmt: skip

@@ -1,0 +1,1 @@
+"""Model, State, elastic terms, contacts, stability estimates and the simulate() frame loop."""

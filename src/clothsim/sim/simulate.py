@@ -1,0 +1,37 @@
+"""The frame loop every consumer (writers, previews, metrics) iterates."""
+
+from collections.abc import Iterator
+from typing import Protocol
+
+from clothsim.sim.model import Model
+from clothsim.sim.state import State
+
+
+class Stepper(Protocol):
+    def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None: ...
+
+
+def simulate(
+    model: Model,
+    state: State,
+    solver: Stepper,
+    *,
+    frame_dt: float,
+    substeps: int,
+    frame_count: int,
+) -> Iterator[State]:
+    """Yield the State after each of ``frame_count`` frames of ``substeps`` steps of ``frame_dt / substeps`` [s].
+
+    Two buffers are swapped after every step, as in the original algorithm; ``state`` is not modified.
+    Each yielded State is a snapshot the caller may keep.
+    """
+    if substeps < 1 or frame_count < 0 or not frame_dt > 0.0:
+        raise ValueError("simulate needs substeps >= 1, frame_count >= 0 and frame_dt > 0 [s]")
+    dt = frame_dt / substeps
+    current, spare = state.copy(), state.copy()
+    for frame in range(1, frame_count + 1):
+        for _ in range(substeps):
+            solver.step(model, current, spare, dt)
+            current, spare = spare, current
+        current.t = state.t + frame * frame_dt  # no drift from summing dt
+        yield current.copy()

@@ -1,0 +1,35 @@
+"""State: the part of a simulation that changes from step to step."""
+
+from dataclasses import dataclass
+
+import numpy as np
+import numpy.typing as npt
+
+from clothsim.core.types import Vec3Array
+from clothsim.sim.model import Model
+
+
+@dataclass
+class State:
+    """Particle positions and velocities at one instant.
+
+    Attributes:
+        x: Positions [m], shape (particle_count, 3), float64.
+        v: Velocities [m/s], shape (particle_count, 3), float64.
+        t: Time [s].
+    """
+
+    x: Vec3Array
+    v: Vec3Array
+    t: float = 0.0
+
+    def copy(self) -> "State":
+        return State(x=self.x.copy(), v=self.v.copy(), t=self.t)
+
+
+def initial_state(model: Model, *, x: npt.ArrayLike | None = None, v: npt.ArrayLike | None = None) -> State:
+    """Return a State at t = 0: the rest positions (or ``x`` [m]) and zero velocity (or ``v`` [m/s])."""
+    shape = (model.particle_count, 3)
+    x0 = np.array(model.x_rest if x is None else x, dtype=np.float64, order="C").reshape(shape)
+    v0 = np.zeros(shape) if v is None else np.array(v, dtype=np.float64, order="C").reshape(shape)
+    return State(x=x0, v=v0, t=0.0)

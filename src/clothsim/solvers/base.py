@@ -1,0 +1,32 @@
+"""The Solver protocol every solver implements.
+
+Rules for writing a new solver:
+
+1. A solver is a frozen dataclass of its parameters, each with a unit in its docstring, and a
+   ``name`` class attribute under which it is registered in ``clothsim.solvers.SOLVERS``.
+2. ``step(model, state_in, state_out, dt)`` reads ``state_in`` and writes every field of
+   ``state_out`` (``x``, ``v``, ``t = state_in.t + dt``). It never mutates ``model`` or ``state_in``
+   and allocates nothing: the work happens in compiled kernels over the Model's flat arrays.
+3. Pinned particles (``inv_mass == 0``) keep their position exactly.
+4. After a step no particle lies deeper than a collider's thickness inside it.
+5. ``stability_warnings(model, frame_dt, substeps)`` states, before a run, why ``dt`` may be too large; its docstring
+   states the solver's stability limit.
+6. The solver passes ``tests/solvers/test_conformance.py``, which runs on every registered solver.
+"""
+
+from typing import ClassVar, Protocol
+
+from clothsim.sim.model import Model
+from clothsim.sim.state import State
+
+
+class Solver(Protocol):
+    name: ClassVar[str]
+
+    def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
+        """Advance ``state_in`` by ``dt`` [s] into ``state_out``."""
+        ...
+
+    def stability_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
+        """Return one message per reason a run of ``substeps`` steps per ``frame_dt`` [s] may be unstable."""
+        ...

@@ -1,0 +1,99 @@
+"""The original cloth algorithm: position relaxation towards the draped rest state."""
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+from numba import njit, prange
+
+from clothsim.sim.contacts import project_out
+from clothsim.sim.model import Model
+from clothsim.sim.stability import largest_eigenvalue
+from clothsim.sim.state import State
+
+
+@dataclass(frozen=True)
+class SolverRelaxation:
+    """The classic particle-and-spring relaxation, to the letter.
+
+    Per step, for every particle p, reading buffer A and writing buffer B::
+
+        move = gravity_step * unit(gravity)
+        for every neighbour q:  d = x_q - x_p;  L = |d|
+            move += (d / L) * ((L - L0) / L0) * small_amount
+        x_new[p] = x[p] + move, projected out of every collider (scene order) onto its surface + thickness
+
+    It has no velocity: it ignores mass, the time step, damping, spring stiffness and friction, and
+    writes ``v = 0``. Its units are per step, not SI. Linearised about the rest state it is a Jacobi
+    iteration ``x += small_amount * A x`` with ``A`` the stiffness matrix of springs ``1/L0``; it is
+    stable while ``small_amount < 2 / lambda_max(A)`` (``stability_warnings`` computes the bound).
+
+    Attributes:
+        gravity_step: Distance every free particle moves along gravity per step [m/step].
+        small_amount: Displacement per unit spring strain per step [m/step].
+    """
+
+    gravity_step: float = 0.001
+    small_amount: float = 0.004
+    name: ClassVar[str] = "relaxation"
+
+    def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
+        relaxation_kernel(
+            state_in.x, state_out.x, state_out.v, model.inv_mass, model.gravity,
+            model.neighbour_offset, model.neighbour, model.neighbour_spring, model.rest_length,
+            model.collider_kind, model.collider_params, model.collider_thickness,
+            self.gravity_step, self.small_amount,
+        )  # fmt: skip
+        state_out.t = state_in.t + dt
+
+    def stability_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
+        """Warn when ``small_amount`` exceeds the Jacobi limit ``2 / lambda_max`` of the network."""
+        unit_weight = (model.inv_mass > 0.0).astype(np.float64)
+        lam = largest_eigenvalue(model, 1.0 / model.rest_length, unit_weight)
+        if lam > 0.0 and self.small_amount >= 2.0 / lam:
+            return [
+                f"relaxation is unstable at small_amount = {self.small_amount:g} m on this grid: "
+                f"use solver.small_amount < {2.0 / lam:.3g}"
+            ]
+        return []
+
+
+@njit(cache=True, parallel=True)
+def relaxation_kernel(
+    x_in, x_out, v_out, inv_mass, gravity,
+    neighbour_offset, neighbour, neighbour_spring, rest_length,
+    collider_kind, collider_params, collider_thickness,
+    gravity_step, small_amount,
+):  # fmt: skip
+    """Write ``x_out = x_in + move`` (see SolverRelaxation) for every particle, in parallel."""
+    g_norm = np.sqrt(gravity[0] ** 2 + gravity[1] ** 2 + gravity[2] ** 2)
+    g_scale = gravity_step / g_norm if g_norm > 0.0 else 0.0
+    for p in prange(x_in.shape[0]):
+        v_out[p, 0] = 0.0
+        v_out[p, 1] = 0.0
+        v_out[p, 2] = 0.0
+        if inv_mass[p] == 0.0:
+            x_out[p, 0], x_out[p, 1], x_out[p, 2] = x_in[p, 0], x_in[p, 1], x_in[p, 2]
+            continue
+        # gravity
+        mx = g_scale * gravity[0]
+        my = g_scale * gravity[1]
+        mz = g_scale * gravity[2]
+        # spring relaxation
+        for entry in range(neighbour_offset[p], neighbour_offset[p + 1]):
+            q = neighbour[entry]
+            rest = rest_length[neighbour_spring[entry]]
+            dx = x_in[q, 0] - x_in[p, 0]
+            dy = x_in[q, 1] - x_in[p, 1]
+            dz = x_in[q, 2] - x_in[p, 2]
+            length = np.sqrt(dx * dx + dy * dy + dz * dz)
+            if length > 0.0:
+                scale = ((length - rest) / rest) * small_amount / length
+                mx += scale * dx
+                my += scale * dy
+                mz += scale * dz
+        # collider projection
+        x_out[p, 0], x_out[p, 1], x_out[p, 2] = project_out(
+            x_in[p, 0] + mx, x_in[p, 1] + my, x_in[p, 2] + mz,
+            collider_kind, collider_params, collider_thickness,
+        )  # fmt: skip

@@ -1,0 +1,93 @@
+"""Symplectic (semi-implicit) Euler: explicit spring dynamics in SI units."""
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+from numba import njit, prange
+
+from clothsim.sim.contacts import resolve_contact
+from clothsim.sim.model import Model
+from clothsim.sim.springs import spring_force
+from clothsim.sim.stability import largest_eigenvalue
+from clothsim.sim.state import State
+
+
+@dataclass(frozen=True)
+class SolverSymplecticEuler:
+    """Symplectic Euler on Hooke springs, gravity and mass-proportional air damping.
+
+    Per step, for every free particle::
+
+        v_new = (v + dt * (f_springs / m + g)) / (1 + c dt)
+        x_new = x + dt * v_new
+
+    then contact: projection onto each collider's surface plus thickness, removal of the velocity
+    into it and Coulomb friction (``clothsim.sim.contacts.resolve_contact``). With ``c = 0`` free
+    fall is exact at the discrete level, ``x_n = x0 + v0 n dt + g dt^2 n (n + 1) / 2``, and linear
+    and angular momentum of the springs are conserved to round-off. The damping ``-c m v`` is taken
+    implicitly, so it never destabilises. Stable while ``dt < 2 / omega_max``, ``omega_max`` the
+    highest eigenfrequency of the linearised mesh (``stability_warnings`` computes it); on a
+    harmonic mode of frequency omega the scheme oscillates at ``(2/dt) asin(omega dt / 2)`` with no
+    amplitude loss.
+    """
+
+    name: ClassVar[str] = "symplectic_euler"
+
+    def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
+        symplectic_euler_kernel(
+            state_in.x, state_in.v, state_out.x, state_out.v, model.inv_mass, model.gravity,
+            model.neighbour_offset, model.neighbour, model.neighbour_spring, model.rest_length,
+            model.stiffness, model.collider_kind, model.collider_params, model.collider_thickness,
+            model.collider_friction, model.damping, dt,
+        )  # fmt: skip
+        state_out.t = state_in.t + dt
+
+    def stable_time_step(self, model: Model) -> float:
+        """Return ``2 / omega_max`` [s] of the rest-state network (inf without springs)."""
+        omega_squared = largest_eigenvalue(model, model.stiffness, model.inv_mass)
+        return 2.0 / np.sqrt(omega_squared) if omega_squared > 0.0 else np.inf
+
+    def stability_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
+        """Warn when ``dt = frame_dt / substeps`` exceeds 90 % of ``2 / omega_max``.
+
+        The margin covers what the rest-state estimate leaves out: tension adds geometric stiffness.
+        """
+        safe = 0.9 * self.stable_time_step(model)
+        if frame_dt / substeps < safe:
+            return []
+        return [
+            f"symplectic_euler is unstable above dt = {safe * 1e3:.3g} ms at this stiffness and mass "
+            f"(dt = {frame_dt / substeps * 1e3:.3g} ms): use solver.substeps >= {int(np.ceil(frame_dt / safe))}"
+        ]
+
+
+@njit(cache=True, parallel=True)
+def symplectic_euler_kernel(
+    x_in, v_in, x_out, v_out, inv_mass, gravity,
+    neighbour_offset, neighbour, neighbour_spring, rest_length, stiffness,
+    collider_kind, collider_params, collider_thickness, collider_friction, damping, dt,
+):  # fmt: skip
+    """Advance every particle one symplectic Euler step (see SolverSymplecticEuler), in parallel."""
+    damp = 1.0 / (1.0 + damping * dt)
+    for p in prange(x_in.shape[0]):
+        w = inv_mass[p]
+        if w == 0.0:
+            x_out[p, 0], x_out[p, 1], x_out[p, 2] = x_in[p, 0], x_in[p, 1], x_in[p, 2]
+            v_out[p, 0] = 0.0
+            v_out[p, 1] = 0.0
+            v_out[p, 2] = 0.0
+            continue
+        # spring force
+        fx, fy, fz = spring_force(p, x_in, neighbour_offset, neighbour, neighbour_spring, rest_length, stiffness)
+        # velocity, then position
+        vx = (v_in[p, 0] + dt * (fx * w + gravity[0])) * damp
+        vy = (v_in[p, 1] + dt * (fy * w + gravity[1])) * damp
+        vz = (v_in[p, 2] + dt * (fz * w + gravity[2])) * damp
+        # contact
+        px, py, pz, vx, vy, vz = resolve_contact(
+            x_in[p, 0] + dt * vx, x_in[p, 1] + dt * vy, x_in[p, 2] + dt * vz, vx, vy, vz,
+            collider_kind, collider_params, collider_thickness, collider_friction,
+        )  # fmt: skip
+        x_out[p, 0], x_out[p, 1], x_out[p, 2] = px, py, pz
+        v_out[p, 0], v_out[p, 1], v_out[p, 2] = vx, vy, vz
