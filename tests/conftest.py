@@ -1,0 +1,1 @@
+"""Shared fixtures; ``builders`` (beside this file) holds the model builders tests use."""

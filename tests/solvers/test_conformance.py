@@ -1,0 +1,92 @@
+"""Every registered solver must pass these (STYLE.md convention 12)."""
+
+import numpy as np
+import pytest
+from builders import grid_model
+
+from clothsim.core.linalg import rotation_matrix_xyz
+from clothsim.geometry.colliders import ColliderPlane, ColliderSphere
+from clothsim.sim.simulate import simulate
+from clothsim.sim.state import initial_state
+from clothsim.solvers import SOLVERS, make_solver
+
+ALL = sorted(SOLVERS)
+GRAVITY = np.array([0.3, -0.2, -9.81])
+
+
+def free_fall_dynamic(x0, v0, gravity, dt, steps):
+    """Symplectic Euler's discrete free fall: x_n = x0 + v0 n dt + g dt^2 n (n + 1) / 2."""
+    return x0 + v0 * steps * dt + gravity * dt**2 * steps * (steps + 1) / 2
+
+
+def free_fall_relaxation(x0, v0, gravity, dt, steps):
+    """The original rule: gravity_step [m] along unit(gravity) per step, no velocity."""
+    return x0 + steps * make_solver("relaxation").gravity_step * gravity / np.linalg.norm(gravity)
+
+
+FREE_FALL = {"symplectic_euler": free_fall_dynamic, "relaxation": free_fall_relaxation}
+
+
+def run_steps(model, solver, state, dt, steps):
+    frames = simulate(model, state, solver, frame_dt=dt * steps, substeps=steps, frame_count=1)
+    return next(frames)
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_free_fall(name):
+    assert name in FREE_FALL, f"add the free-fall reference of solver {name!r} to FREE_FALL"
+    model = grid_model((5, 5), stiffness=(0.0, 0.0, 0.0), gravity=GRAVITY)
+    v0 = np.tile((1.0, 0.5, 2.0), (model.particle_count, 1))
+    state = initial_state(model, v=v0)
+    dt, steps = 1e-3, 250
+    end = run_steps(model, make_solver(name), state, dt, steps)
+    expected = FREE_FALL[name](model.x_rest, v0, GRAVITY, dt, steps)
+    np.testing.assert_allclose(end.x, expected, rtol=0, atol=1e-12)
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_pinned_particles_never_move(name):
+    model = grid_model((6, 6), pinned=[30, 35], gravity=GRAVITY)
+    end = run_steps(model, make_solver(name), initial_state(model), 1e-4, 400)
+    assert np.array_equal(end.x[[30, 35]], model.x_rest[[30, 35]])
+    assert not np.allclose(end.x[0], model.x_rest[0])
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_nothing_ends_inside_a_collider(name):
+    sphere = ColliderSphere(center=(0.0, 0.0, 0.55), radius=0.4, thickness=0.01)
+    floor = ColliderPlane(point=(0.0, 0.0, 0.0), normal=(0.0, 0.0, 1.0), thickness=0.005)
+    model = grid_model((12, 12), center=(0.0, 0.0, 1.0), colliders=(sphere, floor))
+    for frame in simulate(model, initial_state(model), make_solver(name), frame_dt=1 / 60, substeps=40, frame_count=60):
+        for collider in (sphere, floor):
+            phi, _ = collider.signed_distance(frame.x)
+            assert phi.min() >= collider.thickness - 1e-12
+    assert frame.x[:, 2].min() < 0.55  # the cloth reached past the sphere's equator: contact was tested
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_inputs_unchanged_and_output_fully_written(name):
+    model = grid_model((5, 5), colliders=(ColliderPlane(point=(0.0, 0.0, 0.999)),))
+    state_in = initial_state(model, v=np.random.default_rng(1).normal(size=(25, 3)))
+    before = state_in.copy()
+    state_out = initial_state(model, x=np.full((25, 3), np.nan), v=np.full((25, 3), np.nan))
+    make_solver(name).step(model, state_in, state_out, 1e-3)
+    assert np.array_equal(state_in.x, before.x) and np.array_equal(state_in.v, before.v)
+    assert state_in.t == 0.0 and state_out.t == pytest.approx(1e-3)
+    assert np.isfinite(state_out.x).all() and np.isfinite(state_out.v).all()
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_deterministic(name):
+    model = grid_model((10, 10), colliders=(ColliderSphere(center=(0.0, 0.0, 0.5), radius=0.3),), gravity=GRAVITY)
+    runs = [run_steps(model, make_solver(name), initial_state(model), 5e-4, 300).x for _ in range(2)]
+    assert np.array_equal(runs[0], runs[1])
+
+
+@pytest.mark.parametrize("name", ALL)
+def test_rest_state_and_its_rigid_motions_feel_no_elastic_force(name):
+    model = grid_model((6, 5), neighbourhood=24, gravity=(0.0, 0.0, 0.0))
+    rotated = model.x_rest @ rotation_matrix_xyz((30.0, -50.0, 110.0)).T + (0.4, -2.0, 7.0)
+    for x0 in (model.x_rest, rotated):
+        end = run_steps(model, make_solver(name), initial_state(model, x=x0), 1e-3, 200)
+        np.testing.assert_allclose(end.x, x0, rtol=0, atol=1e-12)
