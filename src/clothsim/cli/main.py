@@ -14,7 +14,7 @@ class _Parser(argparse.ArgumentParser):
     """An argument parser whose errors are one line and exit code 2."""
 
     def error(self, message: str) -> None:
-        self.exit(EXIT_BAD_INPUT, f"clothsim: error: {message} (see clothsim {self.prog.split()[-1]} --help)\n")
+        self.exit(EXIT_BAD_INPUT, f"clothsim: error: {message} (see {self.prog} --help)\n")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -38,7 +38,10 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as done:  # --help, --version and argument errors
+        return int(done.code or 0)
     try:
         if args.command == "scenes":
             return _scenes()

@@ -19,12 +19,15 @@ def project_out(px, py, pz, collider_kind, collider_params, collider_thickness):
 
 
 @njit(cache=True, inline="always")
-def resolve_contact(px, py, pz, vx, vy, vz, collider_kind, collider_params, collider_thickness, collider_friction):
+def resolve_contact(px, py, pz, vx, vy, vz, dt, collider_kind, collider_params, collider_thickness, collider_friction):
     """Project a point out of every collider and apply the contact impulse to its velocity.
 
-    The velocity component into the collider, ``v_n = dot(v, n) < 0``, is removed; friction then
-    removes up to ``mu |v_n|`` of the tangential velocity (Coulomb: tangential impulse at most mu times
-    the normal impulse), stopping it entirely inside the friction cone. Colliders are static here.
+    ``(px, py, pz)`` is the position predicted with velocity ``v`` over the step ``dt`` [s]. The
+    velocity component into the collider, ``v_n = dot(v, n) < 0``, is removed; friction then removes
+    up to ``mu |v_n|`` of the tangential velocity (Coulomb: tangential impulse at most mu times the
+    normal impulse), stopping it entirely inside the friction cone. The tangential change is applied
+    to this step's displacement too, so that a particle held by static friction does not creep.
+    Colliders are static here.
 
     Returns:
         ``(px, py, pz, vx, vy, vz)``: position [m] and velocity [m/s] after contact.
@@ -47,13 +50,11 @@ def resolve_contact(px, py, pz, vx, vy, vz, collider_kind, collider_params, coll
         # Coulomb friction
         tangential_speed = (vx * vx + vy * vy + vz * vz) ** 0.5
         slowdown = -collider_friction[c] * normal_speed
-        if tangential_speed <= slowdown:
-            vx = 0.0
-            vy = 0.0
-            vz = 0.0
-        else:
-            keep = 1.0 - slowdown / tangential_speed
-            vx *= keep
-            vy *= keep
-            vz *= keep
+        removed = 1.0 if tangential_speed <= slowdown else slowdown / tangential_speed
+        px -= dt * removed * vx
+        py -= dt * removed * vy
+        pz -= dt * removed * vz
+        vx -= removed * vx
+        vy -= removed * vy
+        vz -= removed * vz
     return px, py, pz, vx, vy, vz

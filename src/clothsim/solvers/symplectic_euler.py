@@ -86,7 +86,7 @@ def symplectic_euler_kernel(
         vz = (v_in[p, 2] + dt * (fz * w + gravity[2])) * damp
         # contact
         px, py, pz, vx, vy, vz = resolve_contact(
-            x_in[p, 0] + dt * vx, x_in[p, 1] + dt * vy, x_in[p, 2] + dt * vz, vx, vy, vz,
+            x_in[p, 0] + dt * vx, x_in[p, 1] + dt * vy, x_in[p, 2] + dt * vz, vx, vy, vz, dt,
             collider_kind, collider_params, collider_thickness, collider_friction,
         )  # fmt: skip
         x_out[p, 0], x_out[p, 1], x_out[p, 2] = px, py, pz

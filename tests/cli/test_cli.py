@@ -1,0 +1,82 @@
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from clothsim.cli.main import main
+
+
+def run_cli(capsys, *argv):
+    code = main(list(argv))
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err
+
+
+def test_default_scene_end_to_end(tmp_path, capsys, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    code, out, err = run_cli(capsys, "run", "--set", "output.frames=3", "--quiet")
+    assert code == 0, err
+    assert "sphere: 3 frames, 120 steps" in out
+    data = np.load(tmp_path / "out" / "sphere" / "trajectory.npz")
+    assert data["x"].shape == (4, 1024, 3)
+    assert json.loads((tmp_path / "out" / "sphere" / "run.json").read_text())["spring_count"] == 11346
+
+
+def test_scene_file_with_out_and_relaxation(tmp_path, capsys):
+    scene = tmp_path / "drop.toml"
+    scene.write_text('[cloth]\nresolution = [6, 6]\npin = ["edge:top"]\n[output]\nframes = 2\nformats = ["obj"]\n')
+    code, _, err = run_cli(capsys, "run", str(scene), "--out", str(tmp_path / "o"), "--set", "solver.name=relaxation", "--quiet")
+    assert code == 0, err
+    report = json.loads((tmp_path / "o" / "run.json").read_text())
+    assert report["solver"] == "relaxation" and report["scene"] == "drop"
+    assert (tmp_path / "o" / "obj" / "frame_0002.obj").is_file()
+
+
+def test_scenes_lists_the_builtins(capsys):
+    code, out, _ = run_cli(capsys, "scenes")
+    assert code == 0
+    lines = out.splitlines()
+    assert any(line.startswith("sphere ") and "(default)" in line for line in lines)
+    assert any(line.startswith("original ") for line in lines)
+
+
+def test_check_validates_without_running(tmp_path, capsys):
+    code, out, _ = run_cli(capsys, "check", "hanging")
+    assert code == 0 and "hanging: ok (1024 particles" in out
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize(
+    "argv, fragment",
+    [
+        (["run", "--set", "material.density=-0.2"], "material.density: -0.2"),
+        (["run", "nope.toml"], "nope.toml: no such scene file"),
+        (["run", "--set", "cloth.neighborhood=8"], "did you mean 'neighbourhood'?"),
+        (["check", "--set", "cloth.pin=['edge:middle']"], "edge must be one of"),
+        (["run", "--frobnicate"], "unrecognized arguments: --frobnicate"),
+        (["launch"], "invalid choice: 'launch'"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_code_2(capsys, argv, fragment):
+    code, _, err = run_cli(capsys, *argv)
+    assert code == 2
+    assert err.count("\n") == 1 and fragment in err and "Traceback" not in err
+
+
+def test_diverging_run_exits_3(tmp_path, capsys):
+    code, _, err = run_cli(capsys, "run", "--out", str(tmp_path), "--quiet", "--set", "solver.substeps=2",
+                           "--set", "cloth.resolution=[8, 8]")  # fmt: skip
+    assert code == 3 and "diverged at frame" in err
+    assert (tmp_path / "trajectory.npz").is_file()
+
+
+def test_console_script_broken_scene_file(tmp_path):
+    broken = tmp_path / "broken.toml"
+    broken.write_text("[cloth]\nresolution = [32, 32]\nsize = [1.0, -1.0]\n")
+    done = subprocess.run(
+        [sys.executable, "-m", "clothsim", "run", str(broken)], capture_output=True, text=True, cwd=tmp_path
+    )
+    assert done.returncode == 2
+    assert done.stderr.strip() == f"clothsim: error: {broken}: cloth.size[1]: -1.0 input should be greater than 0 [m]"

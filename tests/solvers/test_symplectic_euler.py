@@ -1,0 +1,63 @@
+import numpy as np
+from builders import chain_model, grid_model
+
+from clothsim.geometry.colliders import ColliderPlane
+from clothsim.sim.state import initial_state
+from clothsim.solvers.symplectic_euler import SolverSymplecticEuler
+
+
+def test_stable_time_step_of_one_spring():
+    # one free mass on a spring to a pin: omega = sqrt(k/m), limit 2/omega
+    model = chain_model(1, stiffness=400.0, mass=0.25)
+    assert np.isclose(SolverSymplecticEuler().stable_time_step(model), 2.0 / np.sqrt(400.0 / 0.25), rtol=1e-6)
+
+
+def test_stability_warning_names_the_substeps_needed():
+    model = grid_model((32, 32))
+    solver = SolverSymplecticEuler()
+    safe = 0.9 * solver.stable_time_step(model)
+    needed = int(np.ceil((1 / 60) / safe))
+    assert solver.stability_warnings(model, 1 / 60, needed) == []
+    (message,) = solver.stability_warnings(model, 1 / 60, needed - 1)
+    assert f"substeps >= {needed}" in message
+
+
+def test_damping_slows_as_exp_minus_c_t():
+    model = grid_model((3, 3), stiffness=(0.0, 0.0, 0.0), gravity=(0.0, 0.0, 0.0), damping=2.0)
+    a = initial_state(model, v=np.tile((1.0, 0.0, 0.0), (9, 1)))
+    b = initial_state(model)
+    dt = 1e-4
+    for _ in range(5000):
+        SolverSymplecticEuler().step(model, a, b, dt)
+        a, b = b, a
+    np.testing.assert_allclose(a.v[:, 0], (1 + 2.0 * dt) ** -5000, rtol=1e-12)
+    np.testing.assert_allclose(a.v[:, 0], np.exp(-2.0 * 0.5), rtol=1e-3)
+
+
+def slide_on_slope(friction, *, degrees=20.0, steps=1000, dt=1e-3):
+    """Free particles resting on a slope; return (start, end) states after ``steps`` steps."""
+    angle = np.radians(degrees)
+    slope = ColliderPlane(normal=(np.sin(angle), 0.0, np.cos(angle)), thickness=0.0, friction=friction)
+    model = grid_model((3, 3), size=(0.1, 0.1), stiffness=(0.0, 0.0, 0.0), center=(0.0, 0.0, 0.0), colliders=(slope,))
+    phi0, _ = slope.signed_distance(model.x_rest)
+    a, b = initial_state(model, x=model.x_rest - phi0[:, None] * np.array(slope.normal)), initial_state(model)
+    start = a.copy()
+    for _ in range(steps):
+        SolverSymplecticEuler().step(model, a, b, dt)
+        a, b = b, a
+    return start, a
+
+
+def test_static_friction_holds_inside_the_cone():
+    # friction 0.5 > tan(20 deg) = 0.364: no creep at all
+    start, end = slide_on_slope(0.5, steps=2000)
+    np.testing.assert_allclose(end.x, start.x, rtol=0, atol=1e-12)
+
+
+def test_kinetic_friction_decelerates_by_mu_g_cos():
+    # friction 0.2 < tan(20 deg): slides with a = g (sin 20 - 0.2 cos 20) = 1.512 m/s^2 down the slope
+    angle = np.radians(20.0)
+    _, end = slide_on_slope(0.2, steps=1000)
+    expected = 9.81 * (np.sin(angle) - 0.2 * np.cos(angle)) * 1.0
+    speed = np.linalg.norm(end.v, axis=1)
+    np.testing.assert_allclose(speed, expected, rtol=2e-3)

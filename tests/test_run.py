@@ -1,0 +1,45 @@
+import json
+import tomllib
+
+import numpy as np
+import pytest
+
+from clothsim.core.errors import SceneError, SimulationError
+from clothsim.io.scene import load_scene, validate_scene
+from clothsim.io.trajectory import read_trajectory
+from clothsim.run import build_simulation, run_scene
+
+
+def test_outputs_of_a_short_run(tmp_path):
+    scene = load_scene("sphere", ["output.frames=6", "output.formats=['obj']", "cloth.resolution=[10, 12]"])
+    result = run_scene(scene, tmp_path)
+    trajectory = read_trajectory(tmp_path / "trajectory.npz")
+    assert trajectory.x.shape == (7, 120, 3) and trajectory.x.dtype == np.float32
+    np.testing.assert_allclose(trajectory.t, np.arange(7) / 60.0, atol=1e-12)
+    assert np.array_equal(trajectory.x[0], trajectory.x_rest.astype(np.float32))
+    assert trajectory.triangles.shape == (2 * 9 * 11, 3)
+    assert validate_scene(tomllib.loads(trajectory.scene)) == scene  # the resolved scene reproduces the run
+    report = json.loads((tmp_path / "run.json").read_text())
+    assert report["status"] == "completed" and report["solver"] == "symplectic_euler"
+    assert report["particle_count"] == 120 and report["frames"] == 6 and report["steps"] == 6 * 40
+    assert report["spring_count"] == build_simulation(scene).model.spring_count
+    assert report["steps_per_second"] > 0 and result.steps == 240
+    assert len(list((tmp_path / "obj").glob("frame_*.obj"))) == 7
+
+
+def test_divergence_stops_with_a_diagnosis_and_keeps_earlier_frames(tmp_path):
+    scene = load_scene("sphere", ["solver.substeps=2", "output.frames=60", "cloth.resolution=[8, 8]"])
+    with pytest.raises(SimulationError) as caught:
+        run_scene(scene, tmp_path)
+    message = str(caught.value)
+    assert "diverged at frame" in message and "particle" in message and "substeps >=" in message
+    report = json.loads((tmp_path / "run.json").read_text())
+    assert report["status"] == "diverged" and report["error"] == message
+    trajectory = read_trajectory(tmp_path / "trajectory.npz")
+    assert trajectory.frame_count == report["frames"] < 60
+    assert np.isfinite(trajectory.x).all()
+
+
+def test_inconsistent_scene_is_a_scene_error():
+    with pytest.raises(SceneError, match="cloth.pin: pin selector 'i:40'"):
+        build_simulation(load_scene("sphere", ["cloth.pin=['i:40']"]))
