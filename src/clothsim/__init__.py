@@ -10,4 +10,8 @@ try:
 except PackageNotFoundError:  # running from a source tree without installing
     __version__ = "0.0.0"
 
+from clothsim.core import kernel_cache
+
+kernel_cache.install()  # before any kernel module is imported
+
 __all__ = ["__version__"]

@@ -1,0 +1,63 @@
+"""Numba's on-disk kernel cache, keyed on every clothsim source file instead of only the caller's.
+
+``@njit(cache=True)`` stamps a cached kernel with the source of the file that defines it. Solver
+kernels inline helpers from other modules (``spring_force``, ``resolve_contact``, ``collider_sdf``),
+so after an edit to a helper numba would go on loading stale machine code. ``install()`` puts three
+locators in front of numba's own (honouring NUMBA_CACHE_DIR as numba does), for clothsim files only, whose stamp hashes all of the package's
+sources: any edit recompiles every kernel once. If a numba release renames these internals, the
+default (per-file) caching stays in place.
+"""
+
+import functools
+import hashlib
+from pathlib import Path
+
+from numba.core import caching
+
+PACKAGE_DIR = Path(__file__).resolve().parent.parent
+
+
+def sources_stamp(folder: Path) -> str:
+    """Return a hash of the relative path and content of every ``.py`` file under ``folder``."""
+    digest = hashlib.sha256()
+    for path in sorted(folder.rglob("*.py")):
+        digest.update(str(path.relative_to(folder)).encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
+@functools.lru_cache(maxsize=1)
+def package_stamp() -> str:
+    """Return ``sources_stamp`` of the installed clothsim package, computed once per process."""
+    return sources_stamp(PACKAGE_DIR)
+
+
+def _package_wide(base: type) -> type:
+    class PackageWideLocator(base):
+        @classmethod
+        def from_function(cls, py_func, py_file):
+            if not Path(py_file).resolve().is_relative_to(PACKAGE_DIR):
+                return None
+            return super().from_function(py_func, py_file)
+
+        def get_source_stamp(self):
+            return package_stamp()
+
+    PackageWideLocator.__name__ = f"PackageWide{base.__name__.lstrip('_')}"
+    return PackageWideLocator
+
+
+def _numba_internal(name: str):
+    """Return numba's caching class ``name`` (older releases prefix it with an underscore) or None."""
+    return getattr(caching, name, None) or getattr(caching, f"_{name}", None)
+
+
+def install() -> None:
+    """Put the package-wide locators first in numba's list (once)."""
+    impl = _numba_internal("CacheImpl")
+    names = ("UserProvidedCacheLocator", "InTreeCacheLocator", "UserWideCacheLocator")  # numba's order
+    bases = [_numba_internal(name) for name in names]
+    if impl is None or None in bases or getattr(impl, "_clothsim_installed", False):
+        return
+    impl._locator_classes = [_package_wide(base) for base in bases] + list(impl._locator_classes)
+    impl._clothsim_installed = True
