@@ -53,12 +53,14 @@ class SolverSymplecticEuler:
 
         The margin covers what the rest-state estimate leaves out: tension adds geometric stiffness.
         """
-        safe = 0.9 * self.stable_time_step(model)
+        limit = self.stable_time_step(model)
+        safe = 0.9 * limit
         if frame_dt / substeps < safe:
             return []
         return [
-            f"symplectic_euler is unstable above dt = {safe * 1e3:.3g} ms at this stiffness and mass "
-            f"(dt = {frame_dt / substeps * 1e3:.3g} ms): use solver.substeps >= {int(np.ceil(frame_dt / safe))}"
+            f"symplectic_euler needs dt < {safe * 1e3:.3g} ms at this stiffness and mass (stable limit "
+            f"{limit * 1e3:.3g} ms at rest, dt = {frame_dt / substeps * 1e3:.3g} ms): "
+            f"use solver.substeps >= {int(np.ceil(frame_dt / safe))}"
         ]
 
 
