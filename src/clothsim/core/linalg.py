@@ -14,3 +14,31 @@ def rotation_matrix_xyz(degrees: tuple[float, float, float]) -> np.ndarray:
     about_y = np.array([[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]])
     about_z = np.array([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]])
     return about_z @ about_y @ about_x
+
+
+def rotation_between(a: tuple[float, float, float], b: tuple[float, float, float]) -> np.ndarray:
+    """Return the smallest rotation matrix taking the direction of ``a`` to that of ``b``."""
+    u = np.asarray(a, dtype=np.float64) / np.linalg.norm(a)
+    w = np.asarray(b, dtype=np.float64) / np.linalg.norm(b)
+    axis = np.cross(u, w)
+    sine, cosine = np.linalg.norm(axis), float(np.dot(u, w))
+    if sine < 1e-12:
+        if cosine > 0.0:
+            return np.eye(3)
+        # half turn about any axis perpendicular to u
+        other = np.array([1.0, 0.0, 0.0]) if abs(u[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+        k = np.cross(u, other)
+        k /= np.linalg.norm(k)
+        return 2.0 * np.outer(k, k) - np.eye(3)
+    k = axis / sine
+    cross = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    return np.eye(3) + sine * cross + (1.0 - cosine) * cross @ cross
+
+
+def quaternion_from_matrix(rotation: np.ndarray) -> np.ndarray:
+    """Return the unit quaternion (w, x, y, z), w >= 0, of a rotation matrix."""
+    from scipy.spatial.transform import Rotation
+
+    x, y, z, w = Rotation.from_matrix(rotation).as_quat()
+    q = np.array([w, x, y, z])
+    return q if w >= 0.0 else -q

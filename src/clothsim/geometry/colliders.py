@@ -1,133 +1,315 @@
-"""Signed-distance colliders: negative inside, with the outward unit normal.
+"""Colliders: the objects the cloth cannot enter, as signed distances (negative inside).
 
-Each collider is a frozen dataclass that packs itself into a row of ``COLLIDER_PARAM_WIDTH`` floats
-under an integer ``kind``; ``collider_sdf`` dispatches on ``kind`` so that compiled solver kernels
-can loop over every collider of a scene without Python in the loop.
+Each collider is a frozen dataclass that knows its shape in its own frame (``kind`` and
+``shape_params`` for ``clothsim.geometry.sdf.shape_sdf``), its pose at t = 0 (``rest_pose``), and
+its ``motion``. ``pack_colliders`` flattens a scene's colliders into the arrays compiled kernels
+loop over, with no Python in the loop.
 """
 
-from dataclasses import dataclass
-from typing import ClassVar, Protocol
+from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 from numba import njit, prange
 
+from clothsim.core.linalg import quaternion_from_matrix, rotation_between, rotation_matrix_xyz
 from clothsim.core.types import FloatArray, Vec3Array
+from clothsim.geometry import sdf
+from clothsim.geometry.distance_field import DistanceField
+from clothsim.geometry.motion import KEYFRAME_WIDTH, MOTION_WIDTH, POSE_WIDTH, collider_pose, to_local, to_world_direction
 
-COLLIDER_PARAM_WIDTH = 8
-
-KIND_PLANE = 0
-KIND_SPHERE = 1
-
-
-class Collider(Protocol):
-    """A static or moving object the cloth cannot enter.
-
-    Attributes:
-        thickness: Contact offset [m]: particles are kept at ``signed_distance >= thickness``.
-        friction: Coulomb friction coefficient [-].
-    """
-
-    kind: ClassVar[int]
-    thickness: float
-    friction: float
-
-    def params(self) -> FloatArray:
-        """Return this collider's parameters packed for ``collider_sdf``, shape (COLLIDER_PARAM_WIDTH,)."""
-        ...
-
-    def signed_distance(self, x: Vec3Array, t: float = 0.0) -> tuple[FloatArray, Vec3Array]:
-        """Return ``(phi (N,) [m], normal (N, 3))`` at points ``x`` [m] and time ``t`` [s]."""
-        ...
-
-
-def _signed_distance(collider: "Collider", x: Vec3Array) -> tuple[FloatArray, Vec3Array]:
-    points = np.ascontiguousarray(x, dtype=np.float64).reshape(-1, 3)
-    phi = np.empty(len(points))
-    normal = np.empty_like(points)
-    signed_distance_kernel(collider.kind, collider.params(), points, phi, normal)
-    return phi, normal
+Vec3 = tuple[float, float, float]
+Z_AXIS = (0.0, 0.0, 1.0)
 
 
 @dataclass(frozen=True)
-class ColliderPlane:
-    """The half-space ``dot(x - point, normal) < 0`` is solid; ``normal`` is normalised here.
+class Keyframe:
+    """A pose a collider passes through.
 
     Attributes:
-        point: A point on the plane [m].
-        normal: Outward normal (any length > 0).
-        thickness: Contact offset [m].
-        friction: Coulomb friction coefficient [-].
+        t: Time [s].
+        center: Where the collider's centre is [m]; None keeps its scene position.
+        rotation: Rotation about x, then y, then z [deg], applied about the centre on top of the
+            collider's own orientation.
     """
 
-    point: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    normal: tuple[float, float, float] = (0.0, 0.0, 1.0)
-    thickness: float = 0.002
-    friction: float = 0.3
-    kind: ClassVar[int] = KIND_PLANE
+    t: float
+    center: Vec3 | None = None
+    rotation: Vec3 = (0.0, 0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class Motion:
+    """How a collider moves: constant velocities, or keyframes (not both).
+
+    Attributes:
+        velocity: Velocity of the centre [m/s].
+        angular_velocity: Spin about the centre, world axes [rad/s].
+        keyframes: Poses in increasing time; before the first and after the last the collider holds still.
+    """
+
+    velocity: Vec3 = (0.0, 0.0, 0.0)
+    angular_velocity: Vec3 = (0.0, 0.0, 0.0)
+    keyframes: tuple[Keyframe, ...] = ()
 
     def __post_init__(self) -> None:
-        length = float(np.linalg.norm(self.normal))
-        if not length > 0.0:
-            raise ValueError("plane normal must be nonzero")
-        object.__setattr__(self, "normal", tuple(float(c) / length for c in self.normal))
+        times = [key.t for key in self.keyframes]
+        if any(b <= a for a, b in zip(times, times[1:])):
+            raise ValueError("keyframe times must increase")
+        if self.keyframes and (any(self.velocity) or any(self.angular_velocity)):
+            raise ValueError("give keyframes or velocity/angular_velocity, not both")
 
-    def params(self) -> FloatArray:
-        out = np.zeros(COLLIDER_PARAM_WIDTH)
-        out[0:3], out[3:6] = self.point, self.normal
-        return out
+    @property
+    def is_static(self) -> bool:
+        return not (self.keyframes or any(self.velocity) or any(self.angular_velocity))
+
+
+@dataclass(frozen=True, kw_only=True)
+class ColliderBase:
+    """What every collider has.
+
+    Attributes:
+        thickness: Contact offset [m]: particles are kept at ``phi >= thickness``.
+        friction: Static Coulomb coefficient [-]: contact sticks while |v_t| <= friction |dv_n|.
+        kinetic_friction: Sliding Coulomb coefficient [-]; None means equal to ``friction``.
+        motion: Kinematic motion; static by default.
+    """
+
+    thickness: float = 0.002
+    friction: float = 0.3
+    kinetic_friction: float | None = None
+    motion: Motion = field(default_factory=Motion)
+    kind: ClassVar[int]
+
+    def rest_pose(self) -> tuple[FloatArray, FloatArray]:
+        """Return the centre [m] (3,) and rotation matrix (3, 3) at t = 0."""
+        raise NotImplementedError
+
+    def shape_params(self) -> FloatArray:
+        """Return the shape's parameters for ``shape_sdf``, shape (COLLIDER_PARAM_WIDTH,)."""
+        raise NotImplementedError
+
+    def field_data(self) -> FloatArray:
+        """Return the extra samples the shape reads (a distance field), flattened; empty for analytic shapes."""
+        return np.zeros(0)
 
     def signed_distance(self, x: Vec3Array, t: float = 0.0) -> tuple[FloatArray, Vec3Array]:
-        return _signed_distance(self, x)
+        """Return ``(phi (N,) [m], normal (N, 3))`` at world points ``x`` [m] at time ``t`` [s]."""
+        packed = pack_colliders((self,))
+        pose = np.empty(POSE_WIDTH)
+        collider_pose(t, packed.rest_pose[0], packed.motion[0], packed.keyframes, pose)
+        points = np.ascontiguousarray(x, dtype=np.float64).reshape(-1, 3)
+        phi, normal = np.empty(len(points)), np.empty_like(points)
+        signed_distance_kernel(self.kind, packed.params[0], packed.data, pose, points, phi, normal)
+        return phi, normal
+
+
+def _row(*values: float) -> FloatArray:
+    out = np.zeros(sdf.COLLIDER_PARAM_WIDTH)
+    out[: len(values)] = values
+    return out
+
+
+@dataclass(frozen=True, kw_only=True)
+class ColliderPlane(ColliderBase):
+    """The half-space behind a plane: ``dot(x - point, normal) < 0`` is solid."""
+
+    point: Vec3 = (0.0, 0.0, 0.0)
+    normal: Vec3 = Z_AXIS
+    kind: ClassVar[int] = sdf.KIND_PLANE
+
+    def __post_init__(self) -> None:
+        if not np.linalg.norm(self.normal) > 0.0:
+            raise ValueError("plane normal must be nonzero")
+
+    def rest_pose(self):
+        return np.asarray(self.point, dtype=np.float64), rotation_between(Z_AXIS, self.normal)
+
+    def shape_params(self):
+        return _row()
+
+
+@dataclass(frozen=True, kw_only=True)
+class ColliderSphere(ColliderBase):
+    """A solid ball of ``radius`` [m] about ``center`` [m]."""
+
+    center: Vec3 = (0.0, 0.0, 0.0)
+    radius: float = 0.5
+    kind: ClassVar[int] = sdf.KIND_SPHERE
+
+    def rest_pose(self):
+        return np.asarray(self.center, dtype=np.float64), np.eye(3)
+
+    def shape_params(self):
+        return _row(self.radius)
+
+
+@dataclass(frozen=True, kw_only=True)
+class ColliderBox(ColliderBase):
+    """A solid box with full extents ``size`` [m] about ``center`` [m], rotated by ``rotation`` [deg, x then y then z]."""
+
+    center: Vec3 = (0.0, 0.0, 0.0)
+    size: Vec3 = (1.0, 1.0, 1.0)
+    rotation: Vec3 = (0.0, 0.0, 0.0)
+    kind: ClassVar[int] = sdf.KIND_BOX
+
+    def rest_pose(self):
+        return np.asarray(self.center, dtype=np.float64), rotation_matrix_xyz(self.rotation)
+
+    def shape_params(self):
+        return _row(*(0.5 * np.asarray(self.size)))
+
+
+@dataclass(frozen=True, kw_only=True)
+class ColliderCylinder(ColliderBase):
+    """A solid capped cylinder of ``radius`` and ``height`` [m] about ``center`` [m], along ``axis``."""
+
+    center: Vec3 = (0.0, 0.0, 0.0)
+    radius: float = 0.5
+    height: float = 1.0
+    axis: Vec3 = Z_AXIS
+    kind: ClassVar[int] = sdf.KIND_CYLINDER
+
+    def rest_pose(self):
+        return np.asarray(self.center, dtype=np.float64), rotation_between(Z_AXIS, self.axis)
+
+    def shape_params(self):
+        return _row(self.radius, 0.5 * self.height)
+
+
+@dataclass(frozen=True, kw_only=True)
+class ColliderCapsule(ColliderBase):
+    """All points within ``radius`` [m] of the segment from ``p0`` to ``p1`` [m]."""
+
+    p0: Vec3 = (0.0, 0.0, -0.5)
+    p1: Vec3 = (0.0, 0.0, 0.5)
+    radius: float = 0.25
+    kind: ClassVar[int] = sdf.KIND_CAPSULE
+
+    def rest_pose(self):
+        p0, p1 = np.asarray(self.p0, dtype=np.float64), np.asarray(self.p1, dtype=np.float64)
+        axis = p1 - p0 if np.linalg.norm(p1 - p0) > 0.0 else np.array(Z_AXIS)
+        return 0.5 * (p0 + p1), rotation_between(Z_AXIS, axis)
+
+    def shape_params(self):
+        return _row(self.radius, 0.5 * float(np.linalg.norm(np.subtract(self.p1, self.p0))))
+
+
+@dataclass(frozen=True, kw_only=True)
+class ColliderTorus(ColliderBase):
+    """A solid ring: points within ``minor_radius`` of the circle of ``major_radius`` [m] about ``axis``."""
+
+    center: Vec3 = (0.0, 0.0, 0.0)
+    major_radius: float = 0.4
+    minor_radius: float = 0.1
+    axis: Vec3 = Z_AXIS
+    kind: ClassVar[int] = sdf.KIND_TORUS
+
+    def rest_pose(self):
+        return np.asarray(self.center, dtype=np.float64), rotation_between(Z_AXIS, self.axis)
+
+    def shape_params(self):
+        return _row(self.major_radius, self.minor_radius)
+
+
+@dataclass(frozen=True, kw_only=True)
+class ColliderMesh(ColliderBase):
+    """A triangle mesh, through a sampled distance field (signed if closed, unsigned if open).
+
+    Attributes:
+        field: The mesh's distance field in its own frame (vertices already scaled).
+        translate: Where the mesh frame's origin goes [m].
+        rotation: Rotation of the mesh about its origin [deg, x then y then z].
+    """
+
+    field: DistanceField
+    translate: Vec3 = (0.0, 0.0, 0.0)
+    rotation: Vec3 = (0.0, 0.0, 0.0)
+    kind: ClassVar[int] = sdf.KIND_MESH
+
+    def rest_pose(self):
+        return np.asarray(self.translate, dtype=np.float64), rotation_matrix_xyz(self.rotation)
+
+    def shape_params(self):
+        f = self.field
+        return _row(0.0, *f.values.shape, *f.origin, f.spacing, float(f.signed), f.margin)
+
+    def field_data(self):
+        return f_order(self.field.values)
+
+
+def f_order(values: np.ndarray) -> FloatArray:
+    """Flatten (nx, ny, nz) samples so that index ``i + nx (j + ny k)`` finds sample (i, j, k)."""
+    return np.asarray(values, dtype=np.float64).ravel(order="F")
+
+
+COLLIDERS: dict[str, type] = {
+    "plane": ColliderPlane,
+    "sphere": ColliderSphere,
+    "box": ColliderBox,
+    "cylinder": ColliderCylinder,
+    "capsule": ColliderCapsule,
+    "torus": ColliderTorus,
+    "mesh": ColliderMesh,
+}
 
 
 @dataclass(frozen=True)
-class ColliderSphere:
-    """A solid ball.
+class PackedColliders:
+    """Colliders as flat arrays (one row each, scene order) for the kernels."""
 
-    Attributes:
-        center: Centre [m].
-        radius: Radius [m], > 0.
-        thickness: Contact offset [m].
-        friction: Coulomb friction coefficient [-].
-    """
-
-    center: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    radius: float = 0.5
-    thickness: float = 0.002
-    friction: float = 0.3
-    kind: ClassVar[int] = KIND_SPHERE
-
-    def params(self) -> FloatArray:
-        out = np.zeros(COLLIDER_PARAM_WIDTH)
-        out[0:3], out[3] = self.center, self.radius
-        return out
-
-    def signed_distance(self, x: Vec3Array, t: float = 0.0) -> tuple[FloatArray, Vec3Array]:
-        return _signed_distance(self, x)
+    kind: np.ndarray  # (C,) int32
+    params: FloatArray  # (C, COLLIDER_PARAM_WIDTH); a mesh's data offset is filled in
+    data: FloatArray  # (D,) every mesh's distance samples, concatenated
+    rest_pose: FloatArray  # (C, 12)
+    motion: FloatArray  # (C, MOTION_WIDTH)
+    keyframes: FloatArray  # (K, KEYFRAME_WIDTH)
+    thickness: FloatArray  # (C,) [m]
+    friction: FloatArray  # (C, 2) static and kinetic [-]
 
 
-COLLIDERS: dict[str, type] = {"plane": ColliderPlane, "sphere": ColliderSphere}
-
-
-@njit(cache=True, inline="always")
-def collider_sdf(kind, params, px, py, pz):
-    """Return ``(phi, nx, ny, nz)``: signed distance [m] and outward unit normal of one collider."""
-    if kind == KIND_PLANE:
-        nx, ny, nz = params[3], params[4], params[5]
-        phi = (px - params[0]) * nx + (py - params[1]) * ny + (pz - params[2]) * nz
-        return phi, nx, ny, nz
-    # sphere: phi = |x - c| - r; the centre itself gets +z as its normal
-    dx, dy, dz = px - params[0], py - params[1], pz - params[2]
-    distance = np.sqrt(dx * dx + dy * dy + dz * dz)
-    if distance == 0.0:
-        return -params[3], 0.0, 0.0, 1.0
-    return distance - params[3], dx / distance, dy / distance, dz / distance
+def pack_colliders(colliders: tuple[ColliderBase, ...]) -> PackedColliders:
+    """Flatten colliders into ``PackedColliders``."""
+    count = len(colliders)
+    params = np.zeros((count, sdf.COLLIDER_PARAM_WIDTH))
+    rest_pose = np.zeros((count, 12))
+    motion = np.zeros((count, MOTION_WIDTH))
+    keyframes, data = [], []
+    offset = 0
+    for c, collider in enumerate(colliders):
+        params[c] = collider.shape_params()
+        samples = collider.field_data()
+        if samples.size:
+            params[c, 0] = offset
+            data.append(samples)
+            offset += samples.size
+        center, rotation = collider.rest_pose()
+        rest_pose[c, :3], rest_pose[c, 3:] = center, rotation.ravel()
+        motion[c, :3], motion[c, 3:6] = collider.motion.velocity, collider.motion.angular_velocity
+        motion[c, 6], motion[c, 7] = len(keyframes), len(collider.motion.keyframes)
+        for key in collider.motion.keyframes:
+            key_center = center if key.center is None else key.center
+            keyframes.append([key.t, *key_center, *quaternion_from_matrix(rotation_matrix_xyz(key.rotation))])
+    return PackedColliders(
+        kind=np.array([c.kind for c in colliders], dtype=np.int32),
+        params=params,
+        data=np.concatenate(data) if data else np.zeros(0),
+        rest_pose=rest_pose,
+        motion=motion,
+        keyframes=np.array(keyframes, dtype=np.float64).reshape(-1, KEYFRAME_WIDTH),
+        thickness=np.array([c.thickness for c in colliders], dtype=np.float64),
+        friction=np.array(
+            [[c.friction, c.friction if c.kinetic_friction is None else c.kinetic_friction] for c in colliders],
+            dtype=np.float64,
+        ).reshape(-1, 2),
+    )
 
 
 @njit(cache=True, parallel=True)
-def signed_distance_kernel(kind, params, x, phi_out, normal_out):
-    """Fill ``phi_out (N,)`` [m] and ``normal_out (N, 3)`` for points ``x (N, 3)`` [m]."""
+def signed_distance_kernel(kind, params, data, pose, x, phi_out, normal_out):
+    """Fill ``phi_out (N,)`` [m] and world normals ``normal_out (N, 3)`` for world points ``x (N, 3)``."""
     for p in prange(x.shape[0]):
-        phi, nx, ny, nz = collider_sdf(kind, params, x[p, 0], x[p, 1], x[p, 2])
+        lx, ly, lz = to_local(pose, x[p, 0], x[p, 1], x[p, 2])
+        phi, nx, ny, nz = sdf.shape_sdf(kind, params, data, lx, ly, lz)
         phi_out[p] = phi
-        normal_out[p, 0], normal_out[p, 1], normal_out[p, 2] = nx, ny, nz
+        normal_out[p, 0], normal_out[p, 1], normal_out[p, 2] = to_world_direction(pose, nx, ny, nz)

@@ -1,60 +1,126 @@
-"""Contact with colliders: projection onto the surface plus thickness, and a Coulomb velocity response."""
+"""Contact with colliders: projection onto the surface plus thickness, continuous detection by sphere
+tracing, and a Coulomb velocity response relative to the (possibly moving) collider surface.
 
+Collider arguments are the packed arrays of ``Model`` (kind, params, data, thickness, friction) and
+pose rows of ``State.collider_pose`` (see ``clothsim.geometry.motion``).
+"""
+
+import numpy as np
 from numba import njit
 
-from clothsim.geometry.colliders import collider_sdf
+from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
+from clothsim.geometry.sdf import shape_sdf
+
+TRACE_ITERATIONS = 48
+TRACE_SAFETY = 0.9  # step this fraction of the distance bound: margin for sampled fields
 
 
 @njit(cache=True, inline="always")
-def project_out(px, py, pz, collider_kind, collider_params, collider_thickness):
-    """Move a point [m] to ``phi >= thickness`` of every collider in turn (scene order)."""
-    for c in range(collider_kind.shape[0]):
-        phi, nx, ny, nz = collider_sdf(collider_kind[c], collider_params[c], px, py, pz)
-        depth = collider_thickness[c] - phi
+def project_out(px, py, pz, kind, params, data, pose, thickness):
+    """Move a world point [m] to ``phi >= thickness`` of every collider in turn (scene order).
+
+    Each collider pushes the point to its nearest surface point plus thickness: the original rule.
+    """
+    for c in range(kind.shape[0]):
+        lx, ly, lz = to_local(pose[c], px, py, pz)
+        phi, nx, ny, nz = shape_sdf(kind[c], params[c], data, lx, ly, lz)
+        depth = thickness[c] - phi
         if depth > 0.0:
-            px += depth * nx
-            py += depth * ny
-            pz += depth * nz
+            wx, wy, wz = to_world_direction(pose[c], nx, ny, nz)
+            px += depth * wx
+            py += depth * wy
+            pz += depth * wz
     return px, py, pz
 
 
-@njit(cache=True, inline="always")
-def resolve_contact(px, py, pz, vx, vy, vz, dt, collider_kind, collider_params, collider_thickness, collider_friction):
-    """Project a point out of every collider and apply the contact impulse to its velocity.
+@njit(cache=True)
+def _sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
+    """Move local end point b out of the collider along the path from a, without tunnelling.
 
-    ``(px, py, pz)`` is the position predicted with velocity ``v`` over the step ``dt`` [s]. The
-    velocity component into the collider, ``v_n = dot(v, n) < 0``, is removed; friction then removes
-    up to ``mu |v_n|`` of the tangential velocity (Coulomb: tangential impulse at most mu times the
-    normal impulse), stopping it entirely inside the friction cone. The tangential change is applied
-    to this step's displacement too, so that a particle held by static friction does not creep.
-    Colliders are static here.
+    If a starts clear of the offset surface ``phi = thickness``, the segment a -> b is sphere-traced
+    to its first contact h; the part of the motion past the tangent plane at h is removed. Then b is
+    projected to the offset surface along the local normal if it is still inside.
+
+    Returns:
+        ``(bx, by, bz, nx, ny, nz, touching)``: the corrected local point, the contact normal, and
+        whether the point is in contact.
+    """
+    sx, sy, sz = bx - ax, by - ay, bz - az
+    length = np.sqrt(sx * sx + sy * sy + sz * sz)
+    phi_a, _, _, _ = shape_sdf(kind, params, data, ax, ay, az)
+    touching = False
+    if phi_a >= thickness and length > phi_a - thickness:
+        s = 0.0
+        for _ in range(TRACE_ITERATIONS):
+            gap = shape_sdf(kind, params, data, ax + s * sx, ay + s * sy, az + s * sz)[0] - thickness
+            if gap <= 1e-9 + 1e-6 * thickness:
+                touching = True
+                break
+            s += TRACE_SAFETY * gap / length
+            if s >= 1.0:
+                break
+        else:
+            touching = True  # not resolved: treat as contact where the trace stopped
+        if touching and s < 1.0:
+            hx, hy, hz = ax + s * sx, ay + s * sy, az + s * sz
+            _, nx, ny, nz = shape_sdf(kind, params, data, hx, hy, hz)
+            past = (bx - hx) * nx + (by - hy) * ny + (bz - hz) * nz
+            if past < 0.0:
+                bx -= past * nx
+                by -= past * ny
+                bz -= past * nz
+    phi_b, nx, ny, nz = shape_sdf(kind, params, data, bx, by, bz)
+    if phi_b < thickness:
+        touching = True
+        bx += (thickness - phi_b) * nx
+        by += (thickness - phi_b) * ny
+        bz += (thickness - phi_b) * nz
+    return bx, by, bz, nx, ny, nz, touching
+
+
+@njit(cache=True, inline="always")
+def resolve_contact(
+    x0, y0, z0, px, py, pz, vx, vy, vz, dt, kind, params, data, pose_in, pose_out, thickness, friction
+):  # fmt: skip
+    """Resolve one particle's step from (x0, y0, z0) to the predicted (px, py, pz) [m] against every collider.
+
+    Per collider, in scene order: the step is swept in the collider's frame (``_sweep``); on contact
+    the relative velocity ``v - v_surface`` loses its component into the collider, and Coulomb
+    friction removes its tangential part entirely while ``|v_t| <= mu_s |dv_n|`` (sticking, with
+    this step's tangential displacement undone so that a resting particle never creeps) or by
+    ``mu_k |dv_n|`` when sliding.
 
     Returns:
         ``(px, py, pz, vx, vy, vz)``: position [m] and velocity [m/s] after contact.
     """
-    for c in range(collider_kind.shape[0]):
-        phi, nx, ny, nz = collider_sdf(collider_kind[c], collider_params[c], px, py, pz)
-        depth = collider_thickness[c] - phi
-        if depth <= 0.0:
+    for c in range(kind.shape[0]):
+        ax, ay, az = to_local(pose_in[c], x0, y0, z0)
+        bx, by, bz = to_local(pose_out[c], px, py, pz)
+        bx, by, bz, nx, ny, nz, touching = _sweep(kind[c], params[c], data, thickness[c], ax, ay, az, bx, by, bz)
+        if not touching:
             continue
-        px += depth * nx
-        py += depth * ny
-        pz += depth * nz
-        normal_speed = vx * nx + vy * ny + vz * nz
-        if normal_speed >= 0.0:
-            continue
-        # normal impulse
-        vx -= normal_speed * nx
-        vy -= normal_speed * ny
-        vz -= normal_speed * nz
-        # Coulomb friction
-        tangential_speed = (vx * vx + vy * vy + vz * vz) ** 0.5
-        slowdown = -collider_friction[c] * normal_speed
-        removed = 1.0 if tangential_speed <= slowdown else slowdown / tangential_speed
-        px -= dt * removed * vx
-        py -= dt * removed * vy
-        pz -= dt * removed * vz
-        vx -= removed * vx
-        vy -= removed * vy
-        vz -= removed * vz
+        px, py, pz = to_world(pose_out[c], bx, by, bz)
+        nx, ny, nz = to_world_direction(pose_out[c], nx, ny, nz)
+        # velocity relative to the collider's surface
+        sx, sy, sz = surface_velocity(pose_out[c], px, py, pz)
+        rx, ry, rz = vx - sx, vy - sy, vz - sz
+        normal_speed = rx * nx + ry * ny + rz * nz
+        if normal_speed < 0.0:
+            # normal impulse
+            rx -= normal_speed * nx
+            ry -= normal_speed * ny
+            rz -= normal_speed * nz
+            # Coulomb friction, static then kinetic
+            tangential_speed = np.sqrt(rx * rx + ry * ry + rz * rz)
+            if tangential_speed <= -friction[c, 0] * normal_speed:
+                removed = 1.0
+            else:
+                removed = min(1.0, -friction[c, 1] * normal_speed / tangential_speed)
+            px -= dt * removed * rx
+            py -= dt * removed * ry
+            pz -= dt * removed * rz
+            rx -= removed * rx
+            ry -= removed * ry
+            rz -= removed * rz
+        vx, vy, vz = sx + rx, sy + ry, sz + rz
     return px, py, pz, vx, vy, vz

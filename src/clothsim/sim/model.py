@@ -6,9 +6,10 @@ import numpy as np
 import numpy.typing as npt
 
 from clothsim.core.types import FloatArray, IndexArray, Vec3Array, frozen
-from clothsim.geometry.colliders import COLLIDER_PARAM_WIDTH, Collider
+from clothsim.geometry.colliders import ColliderBase, pack_colliders
 from clothsim.geometry.mesh import TriangleMesh
 from clothsim.geometry.stencil import Springs
+from clothsim.sim.forces import Force, pack_forces
 
 
 @dataclass(frozen=True)
@@ -29,13 +30,23 @@ class Model:
             ``neighbour_offset[p]:neighbour_offset[p + 1]``, shape (particle_count + 1,), int32.
         neighbour: The particle at the other end of each CSR entry, shape (2 spring_count,), int32.
         neighbour_spring: The spring of each CSR entry, shape (2 spring_count,), int32.
+        vertex_triangle_offset: CSR row starts of each particle's incident triangles, shape (particle_count + 1,).
+        vertex_triangle: The incident triangles, shape (3 triangle_count,), int32.
         gravity: Gravitational acceleration [m/s^2], shape (3,).
         damping: Mass-proportional air damping coefficient [1/s].
         colliders: The colliders in scene order.
-        collider_kind: ``Collider.kind`` of each collider, shape (collider_count,), int32.
-        collider_params: Packed parameters, shape (collider_count, COLLIDER_PARAM_WIDTH).
+        collider_kind: Shape kind of each collider (``clothsim.geometry.sdf``), shape (collider_count,), int32.
+        collider_params: Shape parameters in the collider's frame, shape (collider_count, COLLIDER_PARAM_WIDTH).
+        collider_data: Distance-field samples of mesh colliders, concatenated, shape (D,).
+        collider_rest_pose: Pose at t = 0: centre [m] and rotation, shape (collider_count, 12).
+        collider_motion: Velocities and keyframe rows, shape (collider_count, MOTION_WIDTH).
+        collider_keyframes: Keyframes of every collider, shape (K, KEYFRAME_WIDTH).
         collider_thickness: Contact offsets [m], shape (collider_count,).
-        collider_friction: Coulomb coefficients [-], shape (collider_count,).
+        collider_friction: Static and kinetic Coulomb coefficients [-], shape (collider_count, 2).
+        forces: The external forces.
+        force_kind: Kind of each force (``clothsim.sim.forces``), shape (force_count,), int32.
+        force_params: Packed parameters, shape (force_count, FORCE_PARAM_WIDTH).
+        force_gusts: Gust modes of every wind, shape (G, GUST_WIDTH).
         grid_resolution: ``(nx, ny)`` when the cloth is a grid, else None.
     """
 
@@ -51,13 +62,23 @@ class Model:
     neighbour_offset: IndexArray
     neighbour: IndexArray
     neighbour_spring: IndexArray
+    vertex_triangle_offset: IndexArray
+    vertex_triangle: IndexArray
     gravity: FloatArray
     damping: float
-    colliders: tuple[Collider, ...]
+    colliders: tuple[ColliderBase, ...]
     collider_kind: IndexArray
     collider_params: FloatArray
+    collider_data: FloatArray
+    collider_rest_pose: FloatArray
+    collider_motion: FloatArray
+    collider_keyframes: FloatArray
     collider_thickness: FloatArray
     collider_friction: FloatArray
+    forces: tuple[Force, ...]
+    force_kind: IndexArray
+    force_params: FloatArray
+    force_gusts: FloatArray
     grid_resolution: tuple[int, int] | None
 
     @property
@@ -87,7 +108,8 @@ def build_model(
     pinned: npt.ArrayLike = (),
     gravity: npt.ArrayLike = (0.0, 0.0, -9.81),
     damping: float = 0.0,
-    colliders: tuple[Collider, ...] = (),
+    colliders: tuple[ColliderBase, ...] = (),
+    forces: tuple[Force, ...] = (),
 ) -> Model:
     """Validate the inputs once and freeze them into a Model.
 
@@ -100,6 +122,7 @@ def build_model(
         gravity: Gravitational acceleration [m/s^2].
         damping: Mass-proportional air damping [1/s], >= 0.
         colliders: Colliders in the order contacts are resolved.
+        forces: External forces (wind, drag).
 
     Raises:
         ValueError: An input is out of range or not finite.
@@ -130,6 +153,9 @@ def build_model(
     inv_mass = 1.0 / mass_all
     inv_mass[pinned_idx] = 0.0
     offset, neighbour, neighbour_spring = _neighbour_csr(springs.pairs, count)
+    triangle_offset, triangle_of_vertex = _vertex_triangle_csr(mesh.triangles, count)
+    packed = pack_colliders(tuple(colliders))
+    force_kind, force_params, force_gusts = pack_forces(tuple(forces))
     return Model(
         x_rest=mesh.x,
         mass=frozen(mass_all, np.float64),
@@ -143,17 +169,34 @@ def build_model(
         neighbour_offset=frozen(offset, np.int32),
         neighbour=frozen(neighbour, np.int32),
         neighbour_spring=frozen(neighbour_spring, np.int32),
+        vertex_triangle_offset=frozen(triangle_offset, np.int32),
+        vertex_triangle=frozen(triangle_of_vertex, np.int32),
         gravity=frozen(gravity_vec, np.float64),
         damping=float(damping),
         colliders=tuple(colliders),
-        collider_kind=frozen([c.kind for c in colliders], np.int32),
-        collider_params=frozen(
-            np.array([c.params() for c in colliders]).reshape(-1, COLLIDER_PARAM_WIDTH), np.float64
-        ),
-        collider_thickness=frozen([c.thickness for c in colliders], np.float64),
-        collider_friction=frozen([c.friction for c in colliders], np.float64),
+        collider_kind=frozen(packed.kind, np.int32),
+        collider_params=frozen(packed.params, np.float64),
+        collider_data=frozen(packed.data, np.float64),
+        collider_rest_pose=frozen(packed.rest_pose, np.float64),
+        collider_motion=frozen(packed.motion, np.float64),
+        collider_keyframes=frozen(packed.keyframes, np.float64),
+        collider_thickness=frozen(packed.thickness, np.float64),
+        collider_friction=frozen(packed.friction, np.float64),
+        forces=tuple(forces),
+        force_kind=frozen(force_kind, np.int32),
+        force_params=frozen(force_params, np.float64),
+        force_gusts=frozen(force_gusts, np.float64),
         grid_resolution=mesh.grid_resolution,
     )
+
+
+def _vertex_triangle_csr(triangles: IndexArray, count: int) -> tuple[IndexArray, IndexArray]:
+    """Return (offset, triangle): the triangles around each vertex, for per-vertex gathers."""
+    corners = triangles.ravel()
+    order = np.argsort(corners, kind="stable")
+    offset = np.zeros(count + 1, dtype=np.int64)
+    np.cumsum(np.bincount(corners, minlength=count), out=offset[1:])
+    return offset, (order // 3)
 
 
 def _neighbour_csr(pairs: IndexArray, count: int) -> tuple[IndexArray, IndexArray, IndexArray]:

@@ -9,7 +9,7 @@ from numba import njit, prange
 from clothsim.sim.contacts import project_out
 from clothsim.sim.model import Model
 from clothsim.sim.stability import largest_eigenvalue
-from clothsim.sim.state import State
+from clothsim.sim.state import State, update_collider_poses
 
 
 @dataclass(frozen=True)
@@ -23,8 +23,9 @@ class SolverRelaxation:
             move += (d / L) * ((L - L0) / L0) * small_amount
         x_new[p] = x[p] + move, projected out of every collider (scene order) onto its surface + thickness
 
-    It has no velocity: it ignores mass, the time step, damping, spring stiffness and friction, and
-    writes ``v = 0``. Its units are per step, not SI. Linearised about the rest state it is a Jacobi
+    It has no velocity: it ignores mass, the time step, damping, spring stiffness, friction and
+    external forces (wind, drag), and writes ``v = 0``. Colliders are projected at their pose at the
+    end of the step, without continuous detection. Its units are per step, not SI. Linearised about the rest state it is a Jacobi
     iteration ``x += small_amount * A x`` with ``A`` the stiffness matrix of springs ``1/L0``; it is
     stable while ``small_amount < 2 / lambda_max(A)`` (``stability_warnings`` computes the bound).
 
@@ -38,13 +39,14 @@ class SolverRelaxation:
     name: ClassVar[str] = "relaxation"
 
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
+        state_out.t = state_in.t + dt
+        update_collider_poses(model, state_out)
         relaxation_kernel(
             state_in.x, state_out.x, state_out.v, model.inv_mass, model.gravity,
             model.neighbour_offset, model.neighbour, model.neighbour_spring, model.rest_length,
-            model.collider_kind, model.collider_params, model.collider_thickness,
-            self.gravity_step, self.small_amount,
+            model.collider_kind, model.collider_params, model.collider_data, state_out.collider_pose,
+            model.collider_thickness, self.gravity_step, self.small_amount,
         )  # fmt: skip
-        state_out.t = state_in.t + dt
 
     def stability_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
         """Warn when ``small_amount`` exceeds the Jacobi limit ``2 / lambda_max`` of the network."""
@@ -62,7 +64,7 @@ class SolverRelaxation:
 def relaxation_kernel(
     x_in, x_out, v_out, inv_mass, gravity,
     neighbour_offset, neighbour, neighbour_spring, rest_length,
-    collider_kind, collider_params, collider_thickness,
+    collider_kind, collider_params, collider_data, collider_pose, collider_thickness,
     gravity_step, small_amount,
 ):  # fmt: skip
     """Write ``x_out = x_in + move`` (see SolverRelaxation) for every particle, in parallel."""
@@ -95,5 +97,5 @@ def relaxation_kernel(
         # collider projection
         x_out[p, 0], x_out[p, 1], x_out[p, 2] = project_out(
             x_in[p, 0] + mx, x_in[p, 1] + my, x_in[p, 2] + mz,
-            collider_kind, collider_params, collider_thickness,
+            collider_kind, collider_params, collider_data, collider_pose, collider_thickness,
         )  # fmt: skip

@@ -8,9 +8,10 @@ from numba import njit, prange
 
 from clothsim.sim.contacts import resolve_contact
 from clothsim.sim.model import Model
+from clothsim.sim.forces import external_force
 from clothsim.sim.springs import spring_force
 from clothsim.sim.stability import largest_eigenvalue
-from clothsim.sim.state import State
+from clothsim.sim.state import State, update_collider_poses
 
 
 @dataclass(frozen=True)
@@ -35,13 +36,17 @@ class SolverSymplecticEuler:
     name: ClassVar[str] = "symplectic_euler"
 
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
+        state_out.t = state_in.t + dt
+        update_collider_poses(model, state_out)
         symplectic_euler_kernel(
             state_in.x, state_in.v, state_out.x, state_out.v, model.inv_mass, model.gravity,
-            model.neighbour_offset, model.neighbour, model.neighbour_spring, model.rest_length,
-            model.stiffness, model.collider_kind, model.collider_params, model.collider_thickness,
-            model.collider_friction, model.damping, dt,
+            model.neighbour_offset, model.neighbour, model.neighbour_spring, model.rest_length, model.stiffness,
+            model.triangles, model.vertex_triangle_offset, model.vertex_triangle,
+            model.force_kind, model.force_params, model.force_gusts,
+            model.collider_kind, model.collider_params, model.collider_data,
+            state_in.collider_pose, state_out.collider_pose, model.collider_thickness, model.collider_friction,
+            model.damping, state_in.t, dt,
         )  # fmt: skip
-        state_out.t = state_in.t + dt
 
     def stable_time_step(self, model: Model) -> float:
         """Return ``2 / omega_max`` [s] of the rest-state network (inf without springs)."""
@@ -68,7 +73,9 @@ class SolverSymplecticEuler:
 def symplectic_euler_kernel(
     x_in, v_in, x_out, v_out, inv_mass, gravity,
     neighbour_offset, neighbour, neighbour_spring, rest_length, stiffness,
-    collider_kind, collider_params, collider_thickness, collider_friction, damping, dt,
+    triangles, vertex_triangle_offset, vertex_triangle, force_kind, force_params, force_gusts,
+    collider_kind, collider_params, collider_data, pose_in, pose_out, collider_thickness, collider_friction,
+    damping, t, dt,
 ):  # fmt: skip
     """Advance every particle one symplectic Euler step (see SolverSymplecticEuler), in parallel."""
     damp = 1.0 / (1.0 + damping * dt)
@@ -80,16 +87,24 @@ def symplectic_euler_kernel(
             v_out[p, 1] = 0.0
             v_out[p, 2] = 0.0
             continue
-        # spring force
+        # spring and external forces
         fx, fy, fz = spring_force(p, x_in, neighbour_offset, neighbour, neighbour_spring, rest_length, stiffness)
+        if force_kind.shape[0]:
+            ex, ey, ez = external_force(
+                p, x_in, v_in, t, triangles, vertex_triangle_offset, vertex_triangle, force_kind, force_params, force_gusts
+            )
+            fx += ex
+            fy += ey
+            fz += ez
         # velocity, then position
         vx = (v_in[p, 0] + dt * (fx * w + gravity[0])) * damp
         vy = (v_in[p, 1] + dt * (fy * w + gravity[1])) * damp
         vz = (v_in[p, 2] + dt * (fz * w + gravity[2])) * damp
         # contact
         px, py, pz, vx, vy, vz = resolve_contact(
+            x_in[p, 0], x_in[p, 1], x_in[p, 2],
             x_in[p, 0] + dt * vx, x_in[p, 1] + dt * vy, x_in[p, 2] + dt * vz, vx, vy, vz, dt,
-            collider_kind, collider_params, collider_thickness, collider_friction,
+            collider_kind, collider_params, collider_data, pose_in, pose_out, collider_thickness, collider_friction,
         )  # fmt: skip
         x_out[p, 0], x_out[p, 1], x_out[p, 2] = px, py, pz
         v_out[p, 0], v_out[p, 1], v_out[p, 2] = vx, vy, vz
