@@ -14,7 +14,6 @@ import scipy
 
 from clothsim import __version__
 from clothsim.core.errors import SceneError, SimulationError
-from clothsim.geometry.colliders import COLLIDERS
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import lumped_vertex_area
 from clothsim.geometry.pins import select_pinned
@@ -22,6 +21,7 @@ from clothsim.geometry.stencil import SpringClass, grid_springs
 from clothsim.io.atomic import atomic_write
 from clothsim.io.schema import Scene
 from clothsim.io.scene import scene_to_toml
+from clothsim.io.scene_objects import colliders_from_scene, forces_from_scene
 from clothsim.io.trajectory import Trajectory, write_trajectory
 from clothsim.io.writers import WRITERS
 from clothsim.sim.model import Model, build_model
@@ -74,9 +74,7 @@ def build_simulation(scene: Scene) -> Simulation:
         pinned = select_pinned(cloth.pin, mesh.grid_resolution, mesh.vertex_count)
     except ValueError as error:
         raise SceneError(f"cloth.pin: {error}") from None
-    colliders = tuple(
-        COLLIDERS[section.type](**section.model_dump(exclude={"type"})) for section in scene.colliders
-    )
+    colliders = colliders_from_scene(scene)
     try:
         model = build_model(
             mesh,
@@ -87,6 +85,7 @@ def build_simulation(scene: Scene) -> Simulation:
             gravity=scene.gravity,
             damping=material.damping,
             colliders=colliders,
+            forces=forces_from_scene(scene),
         )
     except ValueError as error:
         raise SceneError(f"{scene.name}: {error}") from None
@@ -120,7 +119,7 @@ def run_scene(
     out = Path(out_dir)
     sim = build_simulation(scene)
     model, solver = sim.model, sim.solver
-    warnings = solver.stability_warnings(model, sim.frame_dt, sim.substeps)
+    warnings = solver.run_warnings(model, sim.frame_dt, sim.substeps)
     for warning in warnings:
         log(f"warning: {warning}")
 

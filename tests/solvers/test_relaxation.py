@@ -56,8 +56,8 @@ def test_gravity_direction_is_normalised_and_zero_gravity_means_none():
 
 def test_warns_when_small_amount_is_unstable():
     model = grid_model((32, 32), neighbourhood=24)
-    assert SolverRelaxation(small_amount=0.004).stability_warnings(model, 1 / 60, 40) == []
-    (message,) = SolverRelaxation(small_amount=0.008).stability_warnings(model, 1 / 60, 40)
+    assert SolverRelaxation(small_amount=0.004).run_warnings(model, 1 / 60, 40) == []
+    (message,) = SolverRelaxation(small_amount=0.008).run_warnings(model, 1 / 60, 40)
     assert "small_amount < 0.006" in message
 
 

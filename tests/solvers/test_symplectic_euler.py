@@ -17,8 +17,8 @@ def test_stability_warning_names_the_substeps_needed():
     solver = SolverSymplecticEuler()
     safe = 0.9 * solver.stable_time_step(model)
     needed = int(np.ceil((1 / 60) / safe))
-    assert solver.stability_warnings(model, 1 / 60, needed) == []
-    (message,) = solver.stability_warnings(model, 1 / 60, needed - 1)
+    assert solver.run_warnings(model, 1 / 60, needed) == []
+    (message,) = solver.run_warnings(model, 1 / 60, needed - 1)
     assert f"substeps >= {needed}" in message
 
 

@@ -1,9 +1,9 @@
-"""Sampled distance fields of triangle meshes: exact distances at grid nodes, sign by winding number."""
+"""Sampled distance fields of triangle meshes: exact distances near the surface, sign by ray parity."""
 
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 from clothsim.core.types import FloatArray, IndexArray
 
@@ -37,29 +37,143 @@ def is_closed(triangles: IndexArray) -> bool:
 
 
 def build_distance_field(
-    vertices: FloatArray, triangles: IndexArray, *, resolution: int = 64, margin: float | None = None
+    vertices: FloatArray,
+    triangles: IndexArray,
+    *,
+    resolution: int = 64,
+    band: float = 0.0,
 ) -> DistanceField:
-    """Sample the distance to a mesh on a grid of about ``resolution`` nodes along its longest side.
+    """Sample the distance to a mesh on a grid of ``resolution`` nodes along its longest side.
+
+    Distances are exact at every node within ``band + 3 spacings`` of the surface (each triangle
+    visits the nodes of its widened bounding box); farther nodes hold that band distance, a lower
+    bound, which is all sphere tracing needs. For a closed mesh the sign comes from the parity of
+    ray crossings along x, y and z (majority vote, robust to a ray grazing an edge).
 
     Args:
         vertices: Vertex positions [m], shape (V, 3).
-        triangles: Vertex indices, shape (T, 3); a closed mesh gets a signed field.
+        triangles: Vertex indices, shape (T, 3); degenerate triangles are ignored.
         resolution: Nodes along the longest side of the bounding box (>= 8).
-        margin: Empty space kept around the bounding box [m]; default 4 node spacings.
+        band: Extra exact width [m], e.g. the collider's thickness.
     """
     vertices = np.ascontiguousarray(vertices, dtype=np.float64)
     triangles = np.ascontiguousarray(triangles, dtype=np.int64)
+    edge_a = vertices[triangles[:, 1]] - vertices[triangles[:, 0]]
+    edge_b = vertices[triangles[:, 2]] - vertices[triangles[:, 0]]
+    triangles = triangles[np.linalg.norm(np.cross(edge_a, edge_b), axis=1) > 0.0]
+    if len(triangles) == 0:
+        raise ValueError("the mesh has no triangle with area")
     low, high = vertices.min(axis=0), vertices.max(axis=0)
     spacing = float(np.max(high - low)) / (max(resolution, 8) - 1)
-    if not spacing > 0.0:
-        raise ValueError("the mesh has no extent")
-    margin = 4.0 * spacing if margin is None else float(margin)
+    margin = 4.0 * spacing
     origin = low - margin
     shape = tuple(int(n) for n in np.ceil((high - low + 2.0 * margin) / spacing).astype(int) + 1)
+    width = band + 3.0 * spacing
+    values = np.full(shape, width)
+    _band_distances(vertices, triangles, origin, spacing, width, values)
     signed = is_closed(triangles)
-    values = np.empty(shape)
-    _sample_kernel(vertices, triangles, origin, spacing, signed, values)
+    if signed:
+        inside = np.zeros(shape, dtype=np.int8)
+        for axis in range(3):
+            _ray_parity(vertices, triangles, origin, spacing, axis, inside)
+        values[inside >= 2] *= -1.0
     return DistanceField(values=values, origin=origin, spacing=spacing, signed=signed, margin=margin)
+
+
+@njit(cache=True)
+def _band_distances(vertices, triangles, origin, spacing, width, values):
+    """values = min(values, exact distance) at every node within ``width`` of each triangle's box."""
+    nx, ny, nz = values.shape
+    for t in range(triangles.shape[0]):
+        a, b, c = vertices[triangles[t, 0]], vertices[triangles[t, 1]], vertices[triangles[t, 2]]
+        lo = np.empty(3, dtype=np.int64)
+        hi = np.empty(3, dtype=np.int64)
+        limit = (nx - 1, ny - 1, nz - 1)
+        for d in range(3):
+            low = min(a[d], b[d], c[d]) - width
+            high = max(a[d], b[d], c[d]) + width
+            lo[d] = max(int(np.ceil((low - origin[d]) / spacing)), 0)
+            hi[d] = min(int(np.floor((high - origin[d]) / spacing)), limit[d])
+        for k in range(lo[2], hi[2] + 1):
+            for j in range(lo[1], hi[1] + 1):
+                for i in range(lo[0], hi[0] + 1):
+                    px, py, pz = origin[0] + i * spacing, origin[1] + j * spacing, origin[2] + k * spacing
+                    distance = np.sqrt(point_triangle_distance_squared(px, py, pz, a, b, c))
+                    if distance < values[i, j, k]:
+                        values[i, j, k] = distance
+
+
+@njit(cache=True)
+def _ray_crossing(vertices, triangle, u_axis, v_axis, axis, pu, pv):
+    """Return where the ray through (pu, pv) along ``axis`` crosses the triangle, or NaN if it misses."""
+    a, b, c = vertices[triangle[0]], vertices[triangle[1]], vertices[triangle[2]]
+    au, av = a[u_axis] - pu, a[v_axis] - pv
+    bu, bv = b[u_axis] - pu, b[v_axis] - pv
+    cu, cv = c[u_axis] - pu, c[v_axis] - pv
+    # barycentric weights of the ray's foot in the triangle projected along the axis
+    wa = bu * cv - bv * cu
+    wb = cu * av - cv * au
+    wc = au * bv - av * bu
+    if (wa > 0.0 and wb > 0.0 and wc > 0.0) or (wa < 0.0 and wb < 0.0 and wc < 0.0):
+        return (wa * a[axis] + wb * b[axis] + wc * c[axis]) / (wa + wb + wc)
+    return np.nan
+
+
+@njit(cache=True)
+def _ray_parity(vertices, triangles, origin, spacing, axis, inside):
+    """Add 1 to ``inside`` at nodes with an odd number of surface crossings before them along ``axis``.
+
+    Rays run through the node rows; each triangle is tested only against the rows its projected
+    bounding box covers (two passes: count, then collect the crossings per row).
+    """
+    shape = inside.shape
+    u_axis, v_axis = (axis + 1) % 3, (axis + 2) % 3
+    count_u, count_v, count_w = shape[u_axis], shape[v_axis], shape[axis]
+    # a tiny irrational offset keeps rays off vertices and edges of axis-aligned meshes
+    jitter_u, jitter_v = 1.234567e-7 * spacing, 7.654321e-7 * spacing
+    counts = np.zeros(count_u * count_v + 1, dtype=np.int64)
+    for sweep in range(2):
+        if sweep == 1:
+            offsets = np.cumsum(counts)
+            filled = np.zeros(count_u * count_v, dtype=np.int64)
+            hits = np.empty(offsets[-1])
+        for t in range(triangles.shape[0]):
+            tri = triangles[t]
+            lo_u = min(vertices[tri[0], u_axis], vertices[tri[1], u_axis], vertices[tri[2], u_axis])
+            hi_u = max(vertices[tri[0], u_axis], vertices[tri[1], u_axis], vertices[tri[2], u_axis])
+            lo_v = min(vertices[tri[0], v_axis], vertices[tri[1], v_axis], vertices[tri[2], v_axis])
+            hi_v = max(vertices[tri[0], v_axis], vertices[tri[1], v_axis], vertices[tri[2], v_axis])
+            for iu in range(max(int(np.floor((lo_u - origin[u_axis]) / spacing)), 0),
+                            min(int(np.ceil((hi_u - origin[u_axis]) / spacing)), count_u - 1) + 1):  # fmt: skip
+                pu = origin[u_axis] + iu * spacing + jitter_u
+                for iv in range(max(int(np.floor((lo_v - origin[v_axis]) / spacing)), 0),
+                                min(int(np.ceil((hi_v - origin[v_axis]) / spacing)), count_v - 1) + 1):  # fmt: skip
+                    pv = origin[v_axis] + iv * spacing + jitter_v
+                    crossing = _ray_crossing(vertices, tri, u_axis, v_axis, axis, pu, pv)
+                    if np.isnan(crossing):
+                        continue
+                    row = iu * count_v + iv
+                    if sweep == 0:
+                        counts[row + 1] += 1
+                    else:
+                        hits[offsets[row] + filled[row]] = crossing
+                        filled[row] += 1
+    for iu in range(count_u):
+        for iv in range(count_v):
+            row = iu * count_v + iv
+            row_hits = np.sort(hits[offsets[row] : offsets[row + 1]])
+            passed = 0
+            for iw in range(count_w):
+                position = origin[axis] + iw * spacing
+                while passed < row_hits.shape[0] and row_hits[passed] < position:
+                    passed += 1
+                if passed % 2:
+                    if axis == 0:
+                        inside[iw, iu, iv] += 1
+                    elif axis == 1:
+                        inside[iv, iw, iu] += 1
+                    else:
+                        inside[iu, iv, iw] += 1
 
 
 @njit(cache=True)
@@ -103,41 +217,3 @@ def point_triangle_distance_squared(px, py, pz, a, b, c):
             qz = a[2] + abz * v + acz * w
     dx, dy, dz = px - qx, py - qy, pz - qz
     return dx * dx + dy * dy + dz * dz
-
-
-@njit(cache=True)
-def solid_angle(px, py, pz, a, b, c):
-    """Signed solid angle of triangle (a, b, c) seen from p [sr]. Van Oosterom and Strackee (1983)."""
-    ax, ay, az = a[0] - px, a[1] - py, a[2] - pz
-    bx, by, bz = b[0] - px, b[1] - py, b[2] - pz
-    cx, cy, cz = c[0] - px, c[1] - py, c[2] - pz
-    la = np.sqrt(ax * ax + ay * ay + az * az)
-    lb = np.sqrt(bx * bx + by * by + bz * bz)
-    lc = np.sqrt(cx * cx + cy * cy + cz * cz)
-    triple = ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx)
-    denominator = (
-        la * lb * lc
-        + (ax * bx + ay * by + az * bz) * lc
-        + (ax * cx + ay * cy + az * cz) * lb
-        + (bx * cx + by * cy + bz * cz) * la
-    )
-    return 2.0 * np.arctan2(triple, denominator)
-
-
-@njit(cache=True, parallel=True)
-def _sample_kernel(vertices, triangles, origin, spacing, signed, values):
-    """Exact distance (and winding-number sign) at every node, by brute force over the triangles."""
-    nx, ny, nz = values.shape
-    for flat in prange(nx * ny * nz):
-        i, rest = flat % nx, flat // nx
-        j, k = rest % ny, rest // ny
-        px, py, pz = origin[0] + i * spacing, origin[1] + j * spacing, origin[2] + k * spacing
-        best = np.inf
-        winding = 0.0
-        for t in range(triangles.shape[0]):
-            a, b, c = vertices[triangles[t, 0]], vertices[triangles[t, 1]], vertices[triangles[t, 2]]
-            best = min(best, point_triangle_distance_squared(px, py, pz, a, b, c))
-            if signed:
-                winding += solid_angle(px, py, pz, a, b, c)
-        distance = np.sqrt(best)
-        values[i, j, k] = -distance if signed and abs(winding) > 2.0 * np.pi else distance

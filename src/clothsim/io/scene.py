@@ -37,7 +37,7 @@ def load_scene(source: str | Path | None = None, overrides: list[str] = ()) -> S
     Raises:
         SceneError: The file is missing or malformed, an override is malformed, or a key is wrong.
     """
-    label, text, default_name = _read_source(DEFAULT_SCENE if source is None else source)
+    label, text, default_name, folder = _read_source(DEFAULT_SCENE if source is None else source)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
@@ -45,7 +45,16 @@ def load_scene(source: str | Path | None = None, overrides: list[str] = ()) -> S
     data.setdefault("name", default_name)
     for override in overrides:
         _apply_override(data, override)
+    _resolve_paths(data, folder)
     return validate_scene(data, label=label)
+
+
+def _resolve_paths(data: dict[str, Any], folder: Path) -> None:
+    """Make relative mesh paths relative to the scene file's folder, so a scene runs from anywhere."""
+    colliders = data.get("colliders")
+    for collider in colliders if isinstance(colliders, list) else ():
+        if isinstance(collider, dict) and isinstance(collider.get("path"), str):
+            collider["path"] = str((folder / Path(collider["path"]).expanduser()).resolve())
 
 
 def validate_scene(data: dict[str, Any], *, label: str = "scene") -> Scene:
@@ -60,19 +69,21 @@ def validate_scene(data: dict[str, Any], *, label: str = "scene") -> Scene:
 
 def scene_to_toml(scene: Scene) -> str:
     """Return the fully resolved scene, every default filled in, as TOML text."""
-    return tomli_w.dumps(scene.model_dump(mode="json"))
+    return tomli_w.dumps(scene.model_dump(mode="json", exclude_none=True))
 
 
-def _read_source(source: str | Path) -> tuple[str, str, str]:
+def _read_source(source: str | Path) -> tuple[str, str, str, Path]:
+    """Return (label for messages, TOML text, default scene name, folder that relative paths start from)."""
     path = Path(source)
     if path.is_file():
         try:
-            return str(path), path.read_text(encoding="utf-8"), path.stem
+            return str(path), path.read_text(encoding="utf-8"), path.stem, path.resolve().parent
         except (OSError, UnicodeDecodeError) as error:
             raise SceneError(f"{path}: cannot read scene file: {error}") from None
     builtin = resources.files("clothsim") / "scenes" / f"{source}.toml"
     if "/" not in str(source) and builtin.is_file():
-        return f"built-in scene {source!r}", builtin.read_text(encoding="utf-8"), str(source)
+        folder = Path(str(resources.files("clothsim") / "scenes"))
+        return f"built-in scene {source!r}", builtin.read_text(encoding="utf-8"), str(source), folder
     names = ", ".join(builtin_scenes())
     raise SceneError(f"{source}: no such scene file or built-in scene (built-ins: {names})")
 

@@ -3,9 +3,10 @@
 Units are written at the end of each description in brackets; error messages quote them.
 """
 
+from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from clothsim.geometry.stencil import NEIGHBOURHOODS
 from clothsim.solvers import SOLVERS
@@ -61,22 +62,44 @@ class SolverSection(Section):
         return name
 
 
+def _nonzero(vector: Vec3) -> Vec3:
+    if not any(vector):
+        raise ValueError("must be nonzero")
+    return vector
+
+
+NonzeroVec3 = Annotated[Vec3, AfterValidator(_nonzero)]
+Positive = Annotated[float, Field(gt=0)]
+
+
+class KeyframeSection(Section):
+    t: float = Field(ge=0, description="Time of this pose [s]")
+    center: Vec3 | None = Field(None, description="Collider centre at t [m]; default: its scene position")
+    rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about the centre on top of its own, x then y then z [deg]")
+
+
 class ColliderBase(Section):
     thickness: float = Field(0.002, ge=0, description="Contact offset kept from the surface [m]")
-    friction: float = Field(0.3, ge=0, description="Coulomb friction coefficient [-]")
+    friction: float = Field(0.3, ge=0, description="Static Coulomb friction coefficient [-]")
+    kinetic_friction: float | None = Field(None, ge=0, description="Sliding Coulomb coefficient, default = friction [-]")
+    velocity: Vec3 = Field((0.0, 0.0, 0.0), description="Velocity of the collider's centre [m/s]")
+    angular_velocity: Vec3 = Field((0.0, 0.0, 0.0), description="Spin about the centre, world axes [rad/s]")
+    keyframes: list[KeyframeSection] = Field([], description="Poses over time (instead of velocities)")
+
+    @model_validator(mode="after")
+    def _one_motion(self):
+        times = [key.t for key in self.keyframes]
+        if any(b <= a for a, b in zip(times, times[1:])):
+            raise ValueError("keyframes: times must increase")
+        if self.keyframes and (any(self.velocity) or any(self.angular_velocity)):
+            raise ValueError("give keyframes or velocity/angular_velocity, not both")
+        return self
 
 
 class PlaneSection(ColliderBase):
     type: Literal["plane"]
     point: Vec3 = Field((0.0, 0.0, 0.0), description="A point on the plane [m]")
-    normal: Vec3 = Field((0.0, 0.0, 1.0), description="Outward normal, nonzero")
-
-    @field_validator("normal")
-    @classmethod
-    def _nonzero(cls, normal: Vec3) -> Vec3:
-        if not any(normal):
-            raise ValueError("must be nonzero")
-        return normal
+    normal: NonzeroVec3 = Field((0.0, 0.0, 1.0), description="Outward normal, nonzero")
 
 
 class SphereSection(ColliderBase):
@@ -85,7 +108,81 @@ class SphereSection(ColliderBase):
     radius: float = Field(0.5, gt=0, description="Radius [m]")
 
 
-ColliderSection = Annotated[PlaneSection | SphereSection, Field(discriminator="type")]
+class BoxSection(ColliderBase):
+    type: Literal["box"]
+    center: Vec3 = Field((0.0, 0.0, 0.0), description="Centre [m]")
+    size: tuple[Positive, Positive, Positive] = Field((1.0, 1.0, 1.0), description="Full extents [m]")
+    rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about x, then y, then z [deg]")
+
+
+class CylinderSection(ColliderBase):
+    type: Literal["cylinder"]
+    center: Vec3 = Field((0.0, 0.0, 0.0), description="Centre [m]")
+    radius: float = Field(0.5, gt=0, description="Radius [m]")
+    height: float = Field(1.0, gt=0, description="Height along the axis, caps included [m]")
+    axis: NonzeroVec3 = Field((0.0, 0.0, 1.0), description="Axis direction")
+
+
+class CapsuleSection(ColliderBase):
+    type: Literal["capsule"]
+    p0: Vec3 = Field((0.0, 0.0, -0.5), description="One end of the axis segment [m]")
+    p1: Vec3 = Field((0.0, 0.0, 0.5), description="The other end [m]")
+    radius: float = Field(0.25, gt=0, description="Radius [m]")
+
+
+class TorusSection(ColliderBase):
+    type: Literal["torus"]
+    center: Vec3 = Field((0.0, 0.0, 0.0), description="Centre [m]")
+    major_radius: float = Field(0.4, gt=0, description="Radius of the ring's centre line [m]")
+    minor_radius: float = Field(0.1, gt=0, description="Radius of the tube [m]")
+    axis: NonzeroVec3 = Field((0.0, 0.0, 1.0), description="Axis through the hole")
+
+
+class MeshSection(ColliderBase):
+    type: Literal["mesh"]
+    path: str = Field(description="OBJ, STL or PLY file; relative to the scene file")
+    scale: Positive | tuple[Positive, Positive, Positive] = Field(1.0, description="Scale of the vertices [-]")
+    rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about the mesh origin, x then y then z [deg]")
+    translate: Vec3 = Field((0.0, 0.0, 0.0), description="Where the mesh origin goes [m]")
+    resolution: int = Field(64, ge=8, le=256, description="Distance-field nodes along the longest side")
+
+    @field_validator("path")
+    @classmethod
+    def _exists(cls, path: str) -> str:
+        if not Path(path).is_file():
+            raise ValueError("no such mesh file")
+        return path
+
+
+ColliderSection = Annotated[
+    PlaneSection | SphereSection | BoxSection | CylinderSection | CapsuleSection | TorusSection | MeshSection,
+    Field(discriminator="type"),
+]
+
+
+class GustSection(Section):
+    amplitude: float = Field(ge=0, description="RMS gust speed [m/s]")
+    period: float = Field(1.0, gt=0, description="Typical time between gusts [s]")
+    seed: int | None = Field(None, ge=0, description="Seed of the turbulence; default: the scene seed")
+
+
+class WindSection(Section):
+    type: Literal["wind"]
+    velocity: Vec3 = Field(description="Mean wind velocity [m/s]")
+    model: Literal["aerodynamic", "normal"] = Field("aerodynamic", description="Flat-plate drag and lift, or the original normal rule")
+    strength: float = Field(1.0, ge=0, description="normal model only: force per (normal . wind) [N s/m^3]")
+    air_density: float = Field(1.2, gt=0, description="Air density [kg/m^3]")
+    drag_coefficient: float = Field(1.2, ge=0, description="Drag coefficient C_d [-]")
+    lift_coefficient: float = Field(0.5, ge=0, description="Lift coefficient C_l [-]")
+    gust: GustSection | None = Field(None, description="Random turbulence on top of the mean wind")
+
+
+class DragSection(Section):
+    type: Literal["drag"]
+    coefficient: float = Field(ge=0, description="Linear drag per particle [N s/m]")
+
+
+ForceSection = Annotated[WindSection | DragSection, Field(discriminator="type")]
 
 OUTPUT_FORMATS = ("npz", "obj")
 
@@ -107,4 +204,5 @@ class Scene(Section):
     material: MaterialSection = MaterialSection()
     solver: SolverSection = SolverSection()
     colliders: list[ColliderSection] = Field([], description="Colliders, resolved in this order")
+    forces: list[ForceSection] = Field([], description="External forces: wind, drag")
     output: OutputSection = OutputSection()

@@ -9,8 +9,8 @@ Rules for writing a new solver:
    and allocates nothing: the work happens in compiled kernels over the Model's flat arrays.
 3. Pinned particles (``inv_mass == 0``) keep their position exactly.
 4. After a step no particle lies deeper than a collider's thickness inside it.
-5. ``stability_warnings(model, frame_dt, substeps)`` states, before a run, why ``dt`` may be too large; its docstring
-   states the solver's stability limit.
+5. ``run_warnings(model, frame_dt, substeps)`` states, before a run, why the run may go wrong (a time
+   step above the stability limit, ignored inputs); its docstring states the solver's stability limit.
 6. The solver passes ``tests/solvers/test_conformance.py``, which runs on every registered solver.
 """
 
@@ -27,6 +27,6 @@ class Solver(Protocol):
         """Advance ``state_in`` by ``dt`` [s] into ``state_out``."""
         ...
 
-    def stability_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
+    def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
         """Return one message per reason a run of ``substeps`` steps per ``frame_dt`` [s] may be unstable."""
         ...

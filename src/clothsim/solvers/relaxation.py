@@ -27,7 +27,7 @@ class SolverRelaxation:
     external forces (wind, drag), and writes ``v = 0``. Colliders are projected at their pose at the
     end of the step, without continuous detection. Its units are per step, not SI. Linearised about the rest state it is a Jacobi
     iteration ``x += small_amount * A x`` with ``A`` the stiffness matrix of springs ``1/L0``; it is
-    stable while ``small_amount < 2 / lambda_max(A)`` (``stability_warnings`` computes the bound).
+    stable while ``small_amount < 2 / lambda_max(A)`` (``run_warnings`` computes the bound).
 
     Attributes:
         gravity_step: Distance every free particle moves along gravity per step [m/step].
@@ -48,16 +48,19 @@ class SolverRelaxation:
             model.collider_thickness, self.gravity_step, self.small_amount,
         )  # fmt: skip
 
-    def stability_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
-        """Warn when ``small_amount`` exceeds the Jacobi limit ``2 / lambda_max`` of the network."""
+    def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
+        """Warn when ``small_amount`` exceeds the Jacobi limit ``2 / lambda_max``, and about ignored forces."""
+        warnings = []
         unit_weight = (model.inv_mass > 0.0).astype(np.float64)
         lam = largest_eigenvalue(model, 1.0 / model.rest_length, unit_weight)
         if lam > 0.0 and self.small_amount >= 2.0 / lam:
-            return [
+            warnings.append(
                 f"relaxation is unstable at small_amount = {self.small_amount:g} m on this grid: "
                 f"use solver.small_amount < {2.0 / lam:.3g}"
-            ]
-        return []
+            )
+        if model.forces:
+            warnings.append("relaxation ignores forces (wind, drag): use a dynamic solver such as symplectic_euler")
+        return warnings
 
 
 @njit(cache=True, parallel=True)

@@ -28,7 +28,7 @@ class SolverSymplecticEuler:
     fall is exact at the discrete level, ``x_n = x0 + v0 n dt + g dt^2 n (n + 1) / 2``, and linear
     and angular momentum of the springs are conserved to round-off. The damping ``-c m v`` is taken
     implicitly, so it never destabilises. Stable while ``dt < 2 / omega_max``, ``omega_max`` the
-    highest eigenfrequency of the linearised mesh (``stability_warnings`` computes it); on a
+    highest eigenfrequency of the linearised mesh (``run_warnings`` computes it); on a
     harmonic mode of frequency omega the scheme oscillates at ``(2/dt) asin(omega dt / 2)`` with no
     amplitude loss.
     """
@@ -53,7 +53,7 @@ class SolverSymplecticEuler:
         omega_squared = largest_eigenvalue(model, model.stiffness, model.inv_mass)
         return 2.0 / np.sqrt(omega_squared) if omega_squared > 0.0 else np.inf
 
-    def stability_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
+    def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
         """Warn when ``dt = frame_dt / substeps`` exceeds 90 % of ``2 / omega_max``.
 
         The margin covers what the rest-state estimate leaves out: tension adds geometric stiffness.
