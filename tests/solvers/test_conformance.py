@@ -5,7 +5,16 @@ import pytest
 from builders import grid_model
 
 from clothsim.core.linalg import rotation_matrix_xyz
-from clothsim.geometry.colliders import ColliderPlane, ColliderSphere
+from clothsim.geometry.colliders import (
+    ColliderBox,
+    ColliderCapsule,
+    ColliderCylinder,
+    ColliderMesh,
+    ColliderPlane,
+    ColliderSphere,
+    ColliderTorus,
+    Motion,
+)
 from clothsim.sim.simulate import simulate
 from clothsim.sim.state import initial_state
 from clothsim.solvers import SOLVERS, make_solver
@@ -52,16 +61,47 @@ def test_pinned_particles_never_move(name):
     assert not np.allclose(end.x[0], model.x_rest[0])
 
 
+def collider_sets():
+    import trimesh
+
+    from clothsim.geometry.distance_field import build_distance_field
+
+    rock = trimesh.creation.icosphere(subdivisions=2, radius=0.3)
+    field = build_distance_field(rock.vertices, rock.faces, resolution=32, band=0.01)
+    return {
+        "sphere and floor": (
+            ColliderSphere(center=(0.0, 0.0, 0.55), radius=0.4, thickness=0.01),
+            ColliderPlane(point=(0.0, 0.0, 0.0), normal=(0.0, 0.0, 1.0), thickness=0.005),
+        ),
+        "box, cylinder, capsule, torus": (
+            ColliderBox(center=(0.25, 0.25, 0.5), size=(0.3, 0.3, 0.3), rotation=(0.0, 0.0, 30.0)),
+            ColliderCylinder(center=(-0.25, 0.25, 0.5), radius=0.15, height=0.3),
+            ColliderCapsule(p0=(0.1, -0.3, 0.6), p1=(0.4, -0.2, 0.5), radius=0.08),
+            ColliderTorus(center=(-0.25, -0.25, 0.55), major_radius=0.15, minor_radius=0.05),
+        ),
+        "moving sphere": (
+            ColliderSphere(center=(0.0, 0.0, 0.3), radius=0.3, motion=Motion(velocity=(0.0, 0.0, 0.6))),
+        ),
+        "mesh": (ColliderMesh(field=field, translate=(0.0, 0.0, 0.5), thickness=0.01),),
+    }
+
+
+COLLIDER_SETS = collider_sets()
+
+
 @pytest.mark.parametrize("name", ALL)
-def test_nothing_ends_inside_a_collider(name):
-    sphere = ColliderSphere(center=(0.0, 0.0, 0.55), radius=0.4, thickness=0.01)
-    floor = ColliderPlane(point=(0.0, 0.0, 0.0), normal=(0.0, 0.0, 1.0), thickness=0.005)
-    model = grid_model((12, 12), center=(0.0, 0.0, 1.0), colliders=(sphere, floor))
+@pytest.mark.parametrize("setup", sorted(COLLIDER_SETS))
+def test_nothing_ends_inside_a_collider(name, setup):
+    colliders = COLLIDER_SETS[setup]
+    model = grid_model((12, 12), center=(0.0, 0.0, 1.0), colliders=colliders)
+    touched = np.zeros(model.particle_count, dtype=bool)
+    tolerance = 1e-6 if setup == "mesh" else 1e-9  # m: a sampled field's normal bends between nodes
     for frame in simulate(model, initial_state(model), make_solver(name), frame_dt=1 / 60, substeps=40, frame_count=60):
-        for collider in (sphere, floor):
-            phi, _ = collider.signed_distance(frame.x)
-            assert phi.min() >= collider.thickness - 1e-12
-    assert frame.x[:, 2].min() < 0.55  # the cloth reached past the sphere's equator: contact was tested
+        for collider in colliders:
+            phi, _ = collider.signed_distance(frame.x, t=frame.t)
+            assert phi.min() >= collider.thickness - tolerance, setup
+            touched |= phi < collider.thickness + 1e-6
+    assert touched.sum() > 10  # the cloth really met the colliders
 
 
 @pytest.mark.parametrize("name", ALL)

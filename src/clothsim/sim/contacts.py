@@ -13,6 +13,27 @@ from clothsim.geometry.sdf import shape_sdf
 
 TRACE_ITERATIONS = 48
 TRACE_SAFETY = 0.9  # step this fraction of the distance bound: margin for sampled fields
+PUSH_ITERATIONS = 3  # exact shapes need one push; sampled fields, whose gradient bends, a few
+
+
+@njit(cache=True)
+def _push_out(kind, params, data, thickness, x, y, z):
+    """Push a local point along the normal to ``phi = thickness`` if it is closer.
+
+    Returns:
+        ``(x, y, z, nx, ny, nz, touching)``: the point, the normal there, and whether it was pushed.
+    """
+    touching = False
+    phi, nx, ny, nz = shape_sdf(kind, params, data, x, y, z)
+    for _ in range(PUSH_ITERATIONS):
+        if phi >= thickness:
+            break
+        touching = True
+        x += (thickness - phi) * nx
+        y += (thickness - phi) * ny
+        z += (thickness - phi) * nz
+        phi, nx, ny, nz = shape_sdf(kind, params, data, x, y, z)
+    return x, y, z, nx, ny, nz, touching
 
 
 @njit(cache=True, inline="always")
@@ -23,13 +44,9 @@ def project_out(px, py, pz, kind, params, data, pose, thickness):
     """
     for c in range(kind.shape[0]):
         lx, ly, lz = to_local(pose[c], px, py, pz)
-        phi, nx, ny, nz = shape_sdf(kind[c], params[c], data, lx, ly, lz)
-        depth = thickness[c] - phi
-        if depth > 0.0:
-            wx, wy, wz = to_world_direction(pose[c], nx, ny, nz)
-            px += depth * wx
-            py += depth * wy
-            pz += depth * wz
+        lx, ly, lz, _, _, _, touching = _push_out(kind[c], params[c], data, thickness[c], lx, ly, lz)
+        if touching:
+            px, py, pz = to_world(pose[c], lx, ly, lz)
     return px, py, pz
 
 
@@ -69,13 +86,8 @@ def _sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
                 bx -= past * nx
                 by -= past * ny
                 bz -= past * nz
-    phi_b, nx, ny, nz = shape_sdf(kind, params, data, bx, by, bz)
-    if phi_b < thickness:
-        touching = True
-        bx += (thickness - phi_b) * nx
-        by += (thickness - phi_b) * ny
-        bz += (thickness - phi_b) * nz
-    return bx, by, bz, nx, ny, nz, touching
+    bx, by, bz, nx, ny, nz, pushed = _push_out(kind, params, data, thickness, bx, by, bz)
+    return bx, by, bz, nx, ny, nz, touching or pushed
 
 
 @njit(cache=True, inline="always")
