@@ -2,8 +2,9 @@
 
 Rules for writing a new solver:
 
-1. A solver is a frozen dataclass of its parameters, each with a unit in its docstring, and a
-   ``name`` class attribute under which it is registered in ``clothsim.solvers.SOLVERS``.
+1. A solver is a frozen dataclass of its parameters, each with a unit in its docstring, a
+   ``name`` class attribute under which it is registered in ``clothsim.solvers.SOLVERS``, and a
+   ``dynamic`` class attribute: True when it integrates velocities (mass, forces, friction).
 2. ``step(model, state_in, state_out, dt)`` reads ``state_in`` and writes every field of
    ``state_out`` (``x``, ``v``, ``t = state_in.t + dt``). It never mutates ``model`` or ``state_in``
    and allocates nothing: the work happens in compiled kernels over the Model's flat arrays.
@@ -22,6 +23,7 @@ from clothsim.sim.state import State
 
 class Solver(Protocol):
     name: ClassVar[str]
+    dynamic: ClassVar[bool]
 
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
         """Advance ``state_in`` by ``dt`` [s] into ``state_out``."""

@@ -37,6 +37,7 @@ class SolverRelaxation:
     gravity_step: float = 0.001
     small_amount: float = 0.004
     name: ClassVar[str] = "relaxation"
+    dynamic: ClassVar[bool] = False
 
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
         state_out.t = state_in.t + dt

@@ -34,6 +34,7 @@ class SolverSymplecticEuler:
     """
 
     name: ClassVar[str] = "symplectic_euler"
+    dynamic: ClassVar[bool] = True
 
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
         state_out.t = state_in.t + dt

@@ -1,0 +1,138 @@
+"""Every built-in scene, run in full with every dynamic solver: nothing enters a collider at any frame,
+nothing diverges, and each scene does what it is for (measured on the last frame unless stated)."""
+
+import numpy as np
+import pytest
+
+from clothsim.io.scene import builtin_scenes, load_scene
+from clothsim.run import build_simulation
+from clothsim.sim.simulate import simulate
+from clothsim.solvers import SOLVERS
+
+DYNAMIC = sorted(name for name, solver in SOLVERS.items() if solver.dynamic)
+THICKNESS = 0.002  # m, the scenes' contact offset
+SETTLED = 0.05  # J: kinetic energy below which a drape has come to rest
+
+
+def run(scene_name, solver):
+    sim = build_simulation(load_scene(scene_name, [f"solver.name={solver}"]))
+    frames = list(simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
+                           frame_count=sim.frame_count))  # fmt: skip
+    for frame in frames:
+        assert np.isfinite(frame.x).all()
+        for collider in sim.model.colliders:
+            phi, _ = collider.signed_distance(frame.x, t=frame.t)
+            assert phi.min() >= collider.thickness - 1e-6, f"{scene_name}: inside a collider at t = {frame.t}"
+    return sim.model, frames
+
+
+def grid_points(model, x):
+    """Centre, corners and edge midpoints of the grid cloth."""
+    nx, ny = model.grid_resolution
+    corners = x[[0, nx - 1, nx * (ny - 1), nx * ny - 1]]
+    mids = x[[nx // 2, nx * (ny // 2), nx * (ny // 2) + nx - 1, nx * (ny - 1) + nx // 2]]
+    return x[nx // 2 + nx * (ny // 2)], corners, mids
+
+
+def kinetic_energy(model, frame):
+    return 0.5 * float(np.sum(model.mass[:, None] * frame.v**2))
+
+
+def check_sphere(model, frames):
+    x = frames[-1].x
+    _, corners, _ = grid_points(model, x)
+    assert x[:, 2].max() == pytest.approx(0.7 + THICKNESS, abs=0.005)  # resting on the top of the sphere
+    assert np.all(corners[:, 2] < 0.35)  # draped past the equator
+    assert kinetic_energy(model, frames[-1]) < SETTLED
+
+
+def check_table(model, frames):
+    x = frames[-1].x
+    center, corners, mids = grid_points(model, x)
+    assert center[2] == pytest.approx(0.75 + THICKNESS, abs=0.005)  # flat on the top
+    assert x[:, 2].min() < 0.5  # hanging over the edges
+    assert corners[:, 2].mean() < mids[:, 2].mean() - 0.03  # the corners fall lower, in folds
+    on_top = (np.abs(x[:, 0]) < 0.45) & (np.abs(x[:, 1]) < 0.45)
+    assert np.all(x[on_top, 2] > 0.75)
+    assert kinetic_energy(model, frames[-1]) < SETTLED
+
+
+def check_round_table(model, frames):
+    x = frames[-1].x
+    center, corners, _ = grid_points(model, x)
+    assert center[2] == pytest.approx(0.75 + THICKNESS, abs=0.005)
+    assert np.all(corners[:, 2] < 0.4)
+    assert kinetic_energy(model, frames[-1]) < SETTLED
+
+
+def check_torus(model, frames):
+    x = frames[-1].x
+    center, _, _ = grid_points(model, x)
+    top = 0.2  # centre height + minor radius [m]
+    assert x[:, 2].max() == pytest.approx(top + THICKNESS, abs=0.005)  # lying on the ring
+    assert center[2] < top - 0.02  # sagging into the hole
+    assert kinetic_energy(model, frames[-1]) < SETTLED
+
+
+def check_cylinder_torus(model, frames):
+    x = frames[-1].x
+    _, corners, _ = grid_points(model, x)
+    assert x[:, 2].max() == pytest.approx(0.65 + THICKNESS, abs=0.005)  # carried by the torus rim
+    assert np.all(corners[:, 2] < 0.4)
+    # over the rim the cloth follows the torus: rounded, no particle at the sharp cylinder corner
+    radius = np.hypot(x[:, 0], x[:, 1])
+    rim = (radius > 0.2) & (radius < 0.28)
+    assert x[rim, 2].min() > 0.45
+    assert kinetic_energy(model, frames[-1]) < SETTLED
+
+
+def check_flag(model, frames):
+    nx, _ = model.grid_resolution
+    free_edge = frames[-1].x[nx - 1 :: nx]
+    assert free_edge[:, 0].mean() > 0.8  # blown downwind of the pole at x = 0
+    flap = max(np.abs(frame.x[:, 1]).max() for frame in frames)
+    assert flap > 0.1  # the gusts make it flap out of its plane [m]
+
+
+def check_curtain(model, frames):
+    pushed = frames[int(1.2 * 60) - 1].x  # the sphere at its far point, y = 0.45 m
+    assert pushed[:, 1].max() > 0.5
+    assert np.all(frames[-1].x[model.pinned, 2] == model.x_rest[model.pinned, 2])
+
+
+def check_mesh(model, frames):
+    x = frames[-1].x
+    rock = model.colliders[0]
+    center, corners, _ = grid_points(model, x)
+    phi, _ = rock.signed_distance(center[None])
+    assert phi[0] == pytest.approx(rock.thickness, abs=0.003)  # the middle of the cloth lies on the rock
+    np.testing.assert_allclose(corners[:, 2], THICKNESS, atol=0.003)  # the corners on the floor
+    assert kinetic_energy(model, frames[-1]) < SETTLED
+
+
+CHECKS = {name: globals()[f"check_{name}"] for name in builtin_scenes() if f"check_{name}" in globals()}
+
+
+def test_every_builtin_scene_has_checks():
+    missing = set(builtin_scenes()) - set(CHECKS) - {"hanging", "original"}
+    assert not missing, f"add check_<name> for {sorted(missing)}"
+
+
+@pytest.mark.parametrize("solver", DYNAMIC)
+@pytest.mark.parametrize("scene_name", sorted(CHECKS))
+def test_scene(scene_name, solver):
+    model, frames = run(scene_name, solver)
+    CHECKS[scene_name](model, frames)
+
+
+def test_hanging_swings_down_from_its_pins():
+    model, frames = run("hanging", "symplectic_euler")
+    assert frames[-1].x[:, 2].min() < 1.5 - 0.8  # the free edge fell below the pinned one
+    assert np.array_equal(frames[-1].x[model.pinned], model.x_rest[model.pinned])
+
+
+def test_original_relaxation_drapes_over_the_sphere():
+    model, frames = run("original", "relaxation")
+    x = frames[-1].x
+    assert x[:, 2].max() == pytest.approx(0.9 + THICKNESS, abs=0.005)  # on the sphere's top
+    assert x[:, 2].min() < 0.6
