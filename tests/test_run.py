@@ -27,6 +27,16 @@ def test_outputs_of_a_short_run(tmp_path):
     assert len(list((tmp_path / "obj").glob("frame_*.obj"))) == 7
 
 
+def test_moving_collider_poses_are_recorded(tmp_path):
+    scene = load_scene("curtain", ["output.frames=80", "cloth.resolution=[6, 6]"])
+    run_scene(scene, tmp_path)
+    trajectory = read_trajectory(tmp_path / "trajectory.npz")
+    assert trajectory.colliders_x.shape == (81, 2, 3) and trajectory.colliders_q.shape == (81, 2, 4)
+    np.testing.assert_allclose(trajectory.colliders_x[0, 0], (0.1, -0.5, 0.5))
+    np.testing.assert_allclose(trajectory.colliders_x[72, 0], (0.1, 0.45, 0.5), atol=1e-9)  # keyframe at t = 1.2 s
+    np.testing.assert_allclose(trajectory.colliders_q[:, 1], np.tile((1.0, 0.0, 0.0, 0.0), (81, 1)), atol=1e-12)
+
+
 def test_divergence_stops_with_a_diagnosis_and_keeps_earlier_frames(tmp_path):
     scene = load_scene("sphere", ["solver.substeps=2", "output.frames=60", "cloth.resolution=[8, 8]"])
     with pytest.raises(SimulationError) as caught:

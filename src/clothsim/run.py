@@ -14,6 +14,7 @@ import scipy
 
 from clothsim import __version__
 from clothsim.core.errors import SceneError, SimulationError
+from clothsim.core.linalg import quaternion_from_matrix
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import lumped_vertex_area
 from clothsim.geometry.pins import select_pinned
@@ -126,7 +127,8 @@ def run_scene(
     compile_seconds = _warm_up(sim)
     x = np.empty((sim.frame_count + 1, model.particle_count, 3), dtype=np.float32)
     t = np.zeros(sim.frame_count + 1)
-    x[0] = sim.state.x
+    poses = np.empty((sim.frame_count + 1, *sim.state.collider_pose.shape))
+    x[0], poses[0] = sim.state.x, sim.state.collider_pose
     done = 0
     status = "completed"
     failure: BaseException | None = None
@@ -139,7 +141,7 @@ def run_scene(
             if problem:
                 status, failure = "diverged", SimulationError(problem)
                 break
-            x[frame], t[frame], done = state.x, state.t, frame
+            x[frame], t[frame], poses[frame], done = state.x, state.t, state.collider_pose, frame
             if bar is not None:
                 elapsed = time.perf_counter() - start
                 bar.set_postfix_str(f"{frame * sim.substeps / elapsed:,.0f} steps/s", refresh=False)
@@ -151,9 +153,10 @@ def run_scene(
             bar.close()
     wall = time.perf_counter() - start
 
+    centers, quaternions = _collider_motion(poses[: done + 1])
     trajectory = Trajectory(
         x=x[: done + 1], t=t[: done + 1], triangles=model.triangles, x_rest=model.x_rest,
-        uv=model.uv, scene=scene_to_toml(scene),
+        uv=model.uv, scene=scene_to_toml(scene), colliders_x=centers, colliders_q=quaternions,
     )  # fmt: skip
     write_trajectory(out / "trajectory.npz", trajectory)
     for name in scene.output.formats:
@@ -168,6 +171,13 @@ def run_scene(
     if failure is not None:
         raise failure
     return result
+
+
+def _collider_motion(poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Split pose rows (frames, C, POSE_WIDTH) into centres (frames, C, 3) and quaternions (frames, C, 4)."""
+    frames, count = poses.shape[:2]
+    quaternions = np.array([quaternion_from_matrix(row[3:12].reshape(3, 3)) for row in poses.reshape(-1, poses.shape[2])])
+    return poses[:, :, :3].copy(), quaternions.reshape(frames, count, 4)
 
 
 def _warm_up(sim: Simulation) -> float:

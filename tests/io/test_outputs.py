@@ -11,7 +11,10 @@ from clothsim.io.trajectory import Trajectory, read_trajectory, write_trajectory
 def small_trajectory():
     mesh = build_grid((3, 4), (1.0, 2.0), rotation=(20.0, 0.0, 0.0))
     x = np.stack([mesh.x, mesh.x + (0.0, 0.0, -0.5)]).astype(np.float32)
-    return Trajectory(x=x, t=np.array([0.0, 0.1]), triangles=mesh.triangles, x_rest=mesh.x, uv=mesh.uv, scene="a = 1\n")
+    return Trajectory(
+        x=x, t=np.array([0.0, 0.1]), triangles=mesh.triangles, x_rest=mesh.x, uv=mesh.uv, scene="a = 1\n",
+        colliders_x=np.zeros((2, 1, 3)), colliders_q=np.tile((1.0, 0.0, 0.0, 0.0), (2, 1, 1)),
+    )  # fmt: skip
 
 
 def test_atomic_write_keeps_the_old_file_when_writing_fails(tmp_path):

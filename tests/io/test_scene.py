@@ -94,3 +94,64 @@ def test_toml_syntax_error_names_file_line_and_column(tmp_path):
 def test_missing_scene_lists_the_builtins():
     message = error_of("no_such_scene.toml")
     assert "no_such_scene.toml: no such scene file or built-in scene" in message and "sphere" in message
+
+
+def test_every_collider_and_force_type_validates(tmp_path):
+    mesh = tmp_path / "tri.obj"
+    mesh.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    text = """
+[[colliders]]
+type = "box"
+size = [1, 2, 0.1]
+velocity = [1, 0, 0]
+[[colliders]]
+type = "cylinder"
+axis = [1, 0, 0]
+[[colliders]]
+type = "capsule"
+[[colliders]]
+type = "torus"
+keyframes = [{ t = 0.0 }, { t = 1.0, center = [0, 0, 1], rotation = [0, 0, 90] }]
+[[colliders]]
+type = "mesh"
+path = "tri.obj"
+scale = [1, 1, 2]
+[[forces]]
+type = "wind"
+velocity = [3, 0, 0]
+gust = { amplitude = 1.0 }
+[[forces]]
+type = "drag"
+coefficient = 0.01
+"""
+    scene = load_scene(write(tmp_path, text))
+    assert [c.type for c in scene.colliders] == ["box", "cylinder", "capsule", "torus", "mesh"]
+    assert scene.colliders[4].path == str(mesh.resolve())  # relative to the scene file
+    assert [f.type for f in scene.forces] == ["wind", "drag"]
+    assert "gust" in scene_to_toml(scene) and validate_scene(tomllib.loads(scene_to_toml(scene))) == scene
+
+
+@pytest.mark.parametrize(
+    "body, expected",
+    [
+        ('[[colliders]]\ntype = "mesh"\npath = "missing.obj"\n', "missing.obj' no such mesh file"),
+        ('[[colliders]]\ntype = "box"\nsize = [1, 0, 1]\n', "colliders[0].size[1]: 0 input should be greater than 0 [m]"),
+        ('[[colliders]]\ntype = "torus"\nkeyframes = [{ t = 1.0 }, { t = 0.5 }]\n', "times must increase"),
+        ('[[colliders]]\ntype = "sphere"\nvelocity = [1, 0, 0]\nkeyframes = [{ t = 1.0 }]\n', "not both"),
+        ('[[forces]]\ntype = "wind"\nvelocity = [1, 0, 0]\nmodel = "magic"\n', "forces[0].model: 'magic'"),
+        ('[[forces]]\ntype = "drag"\ncoefficient = -1\n', "forces[0].coefficient: -1 input should be greater than or equal to 0 [N s/m]"),
+        ('[[forces]]\ntype = "wind"\nvelocty = [1, 0, 0]\n', "forces[0].velocty: unknown key; did you mean 'velocity'?"),
+    ],
+)
+def test_bad_colliders_and_forces(tmp_path, body, expected):
+    assert expected in error_of(write(tmp_path, body))
+
+
+def test_unreadable_mesh_is_a_scene_error(tmp_path):
+    from clothsim.run import build_simulation
+
+    broken = tmp_path / "broken.stl"
+    broken.write_bytes(b"solid nothing here\nendsolid\n")
+    scene = load_scene(write(tmp_path, f'[[colliders]]\ntype = "mesh"\npath = "{broken.name}"\n'))
+    with pytest.raises(SceneError, match="broken.stl"):
+        build_simulation(scene)

@@ -34,13 +34,16 @@ def test_damping_slows_as_exp_minus_c_t():
     np.testing.assert_allclose(a.v[:, 0], np.exp(-2.0 * 0.5), rtol=1e-3)
 
 
-def slide_on_slope(friction, *, degrees=20.0, steps=1000, dt=1e-3):
-    """Free particles resting on a slope; return (start, end) states after ``steps`` steps."""
+def slide_on_slope(friction, *, kinetic=None, degrees=20.0, steps=1000, dt=1e-3, speed=0.0):
+    """Free particles on a slope, at rest or sliding down it at ``speed`` [m/s]; return (start, end)."""
     angle = np.radians(degrees)
-    slope = ColliderPlane(normal=(np.sin(angle), 0.0, np.cos(angle)), thickness=0.0, friction=friction)
+    slope = ColliderPlane(normal=(np.sin(angle), 0.0, np.cos(angle)), thickness=0.0, friction=friction,
+                          kinetic_friction=kinetic)  # fmt: skip
     model = grid_model((3, 3), size=(0.1, 0.1), stiffness=(0.0, 0.0, 0.0), center=(0.0, 0.0, 0.0), colliders=(slope,))
     phi0, _ = slope.signed_distance(model.x_rest)
-    a, b = initial_state(model, x=model.x_rest - phi0[:, None] * np.array(slope.normal)), initial_state(model)
+    downhill = np.array([np.cos(angle), 0.0, -np.sin(angle)])
+    x0 = model.x_rest - phi0[:, None] * np.array(slope.normal)
+    a, b = initial_state(model, x=x0, v=np.tile(speed * downhill, (9, 1))), initial_state(model)
     start = a.copy()
     for _ in range(steps):
         SolverSymplecticEuler().step(model, a, b, dt)
@@ -61,3 +64,12 @@ def test_kinetic_friction_decelerates_by_mu_g_cos():
     expected = 9.81 * (np.sin(angle) - 0.2 * np.cos(angle)) * 1.0
     speed = np.linalg.norm(end.v, axis=1)
     np.testing.assert_allclose(speed, expected, rtol=2e-3)
+
+
+def test_sliding_uses_the_kinetic_coefficient_and_rest_the_static_one():
+    angle = np.radians(20.0)
+    start, end = slide_on_slope(0.5, kinetic=0.1, steps=1000)
+    np.testing.assert_allclose(end.x, start.x, rtol=0, atol=1e-12)  # at rest: 0.5 > tan(20 deg) holds it
+    _, sliding = slide_on_slope(0.5, kinetic=0.1, steps=1000, speed=1.0)
+    expected = 1.0 + 9.81 * (np.sin(angle) - 0.1 * np.cos(angle)) * 1.0  # once moving, only 0.1 resists
+    np.testing.assert_allclose(np.linalg.norm(sliding.v, axis=1), expected, rtol=2e-3)

@@ -62,7 +62,8 @@ def validate_scene(data: dict[str, Any], *, label: str = "scene") -> Scene:
     try:
         return Scene.model_validate(data)
     except ValidationError as error:
-        problems = error.errors()
+        # an unknown key first: a misspelt key also explains the "missing" one it was meant to be
+        problems = sorted(error.errors(), key=lambda problem: problem["type"] != "extra_forbidden")
         more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
         raise SceneError(f"{label}: {_describe(problems[0])}{more}") from None
 

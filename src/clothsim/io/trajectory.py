@@ -19,6 +19,8 @@ class Trajectory:
         x_rest: Rest positions [m], shape (N, 3).
         uv: Texture coordinates, shape (N, 2).
         scene: The fully resolved scene as TOML text.
+        colliders_x: Each collider's centre [m] at each state, shape (frames + 1, C, 3).
+        colliders_q: Each collider's orientation as a unit quaternion (w, x, y, z), shape (frames + 1, C, 4).
     """
 
     x: np.ndarray
@@ -27,6 +29,8 @@ class Trajectory:
     x_rest: np.ndarray
     uv: np.ndarray
     scene: str
+    colliders_x: np.ndarray
+    colliders_q: np.ndarray
 
     @property
     def frame_count(self) -> int:
@@ -45,6 +49,8 @@ def write_trajectory(path: str | Path, trajectory: Trajectory) -> Path:
             x_rest=trajectory.x_rest,
             uv=trajectory.uv,
             scene=np.array(trajectory.scene),
+            colliders_x=trajectory.colliders_x.astype(np.float64),
+            colliders_q=trajectory.colliders_q.astype(np.float64),
         )
     return Path(path)
 
@@ -54,5 +60,5 @@ def read_trajectory(path: str | Path) -> Trajectory:
     with np.load(path, allow_pickle=False) as data:
         return Trajectory(
             x=data["x"], t=data["t"], triangles=data["triangles"], x_rest=data["x_rest"],
-            uv=data["uv"], scene=str(data["scene"]),
+            uv=data["uv"], scene=str(data["scene"]), colliders_x=data["colliders_x"], colliders_q=data["colliders_q"],
         )  # fmt: skip
