@@ -16,7 +16,7 @@ TRACE_SAFETY = 0.9  # step this fraction of the distance bound: margin for sampl
 PUSH_ITERATIONS = 3  # exact shapes need one push; sampled fields, whose gradient bends, a few
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _push_out(kind, params, data, thickness, x, y, z):
     """Push a local point along the normal to ``phi = thickness`` if it is closer.
 
@@ -50,7 +50,7 @@ def project_out(px, py, pz, kind, params, data, pose, thickness):
     return px, py, pz
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
     """Move local end point b out of the collider along the path from a, without tunnelling.
 
@@ -64,6 +64,10 @@ def _sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
     """
     sx, sy, sz = bx - ax, by - ay, bz - az
     length = np.sqrt(sx * sx + sy * sy + sz * sz)
+    # phi is 1-Lipschitz: if b clears the offset surface by more than the step, so does the whole step
+    phi_b, nx, ny, nz = shape_sdf(kind, params, data, bx, by, bz)
+    if phi_b >= thickness + length / TRACE_SAFETY:
+        return bx, by, bz, nx, ny, nz, False
     phi_a, _, _, _ = shape_sdf(kind, params, data, ax, ay, az)
     touching = False
     if phi_a >= thickness and length > phi_a - thickness:
