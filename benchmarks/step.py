@@ -63,7 +63,10 @@ def main() -> None:
     parser.add_argument("--sizes", type=int, nargs="+", default=[32, 64, 128, 256])
     parser.add_argument("--seconds", type=float, default=1.0, help="time budget per measurement [s]")
     args = parser.parse_args()
-    print(f"# {platform.processor() or platform.machine()}, {os.cpu_count()} cores, numba threads {numba.get_num_threads()}")
+    print(
+        f"# {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+        f"numba threads {numba.get_num_threads()}"
+    )
     print(f"{'N':>5} {'springs':>8} {'solver':>17} {'steps/s':>10} {'ns/spring':>10} {'vs numpy':>9}")
     for n in args.sizes:
         model = sphere_scene(n)

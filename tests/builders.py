@@ -4,7 +4,7 @@ import numpy as np
 
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
-from clothsim.geometry.stencil import Springs, SpringClass, grid_springs
+from clothsim.geometry.stencil import SpringClass, Springs, grid_springs
 from clothsim.sim.model import Model, build_model
 
 
@@ -28,9 +28,7 @@ def chain_model(
         spring_class=np.full(count, SpringClass.STRUCTURAL, dtype=np.int8),
     )
     mesh = TriangleMesh(x=x, triangles=np.zeros((0, 3)), uv=np.zeros((count + 1, 2)))
-    return build_model(
-        mesh, springs, stiffness=stiffness, mass=mass, pinned=[0], gravity=gravity, damping=damping
-    )
+    return build_model(mesh, springs, stiffness=stiffness, mass=mass, pinned=[0], gravity=gravity, damping=damping)
 
 
 def grid_model(

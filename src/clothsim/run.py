@@ -20,9 +20,9 @@ from clothsim.geometry.mesh import lumped_vertex_area
 from clothsim.geometry.pins import select_pinned
 from clothsim.geometry.stencil import SpringClass, grid_springs
 from clothsim.io.atomic import atomic_write
-from clothsim.io.schema import Scene
 from clothsim.io.scene import scene_to_toml
 from clothsim.io.scene_objects import colliders_from_scene, forces_from_scene
+from clothsim.io.schema import Scene
 from clothsim.io.trajectory import Trajectory, write_trajectory
 from clothsim.io.writers import WRITERS
 from clothsim.sim.model import Model, build_model
@@ -176,7 +176,9 @@ def run_scene(
 def _collider_motion(poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Split pose rows (frames, C, POSE_WIDTH) into centres (frames, C, 3) and quaternions (frames, C, 4)."""
     frames, count = poses.shape[:2]
-    quaternions = np.array([quaternion_from_matrix(row[3:12].reshape(3, 3)) for row in poses.reshape(-1, poses.shape[2])])
+    quaternions = np.array(
+        [quaternion_from_matrix(row[3:12].reshape(3, 3)) for row in poses.reshape(-1, poses.shape[2])]
+    )
     return poses[:, :, :3].copy(), quaternions.reshape(frames, count, 4)
 
 

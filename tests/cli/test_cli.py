@@ -27,7 +27,9 @@ def test_default_scene_end_to_end(tmp_path, capsys, monkeypatch):
 def test_scene_file_with_out_and_relaxation(tmp_path, capsys):
     scene = tmp_path / "drop.toml"
     scene.write_text('[cloth]\nresolution = [6, 6]\npin = ["edge:top"]\n[output]\nframes = 2\nformats = ["obj"]\n')
-    code, _, err = run_cli(capsys, "run", str(scene), "--out", str(tmp_path / "o"), "--set", "solver.name=relaxation", "--quiet")
+    code, _, err = run_cli(
+        capsys, "run", str(scene), "--out", str(tmp_path / "o"), "--set", "solver.name=relaxation", "--quiet"
+    )
     assert code == 0, err
     report = json.loads((tmp_path / "o" / "run.json").read_text())
     assert report["solver"] == "relaxation" and report["scene"] == "drop"

@@ -2,9 +2,8 @@ import numpy as np
 import pytest
 
 from clothsim.core.linalg import rotation_matrix_xyz
-from clothsim.geometry.colliders import ColliderBox, ColliderSphere, Keyframe, Motion
+from clothsim.geometry.colliders import ColliderBox, ColliderSphere, Keyframe, Motion, pack_colliders
 from clothsim.geometry.motion import POSE_WIDTH, collider_pose
-from clothsim.geometry.colliders import pack_colliders
 
 
 def pose_at(collider, t):

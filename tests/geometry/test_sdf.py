@@ -38,7 +38,9 @@ def cylinder_surface(r, half, n=400):
     angle = 2 * np.pi * u
     side = np.stack([r * np.cos(angle), r * np.sin(angle), (2 * v - 1) * half], axis=1)
     radius = r * np.sqrt(v)
-    caps = [np.stack([radius * np.cos(angle), radius * np.sin(angle), np.full_like(u, s * half)], axis=1) for s in (-1, 1)]
+    caps = [
+        np.stack([radius * np.cos(angle), radius * np.sin(angle), np.full_like(u, s * half)], axis=1) for s in (-1, 1)
+    ]
     return np.concatenate([side, *caps])
 
 
@@ -48,7 +50,9 @@ def capsule_surface(r, half, n=400):
     side = np.stack([r * np.cos(angle), r * np.sin(angle), (2 * v - 1) * half], axis=1)
     polar = np.arccos(1 - v)  # 0..pi/2 uniform in area
     caps = [
-        np.stack([r * np.sin(polar) * np.cos(angle), r * np.sin(polar) * np.sin(angle), s * (half + r * np.cos(polar))], 1)
+        np.stack(
+            [r * np.sin(polar) * np.cos(angle), r * np.sin(polar) * np.sin(angle), s * (half + r * np.cos(polar))], 1
+        )
         for s in (-1, 1)
     ]
     return np.concatenate([side, *caps])
@@ -57,7 +61,9 @@ def capsule_surface(r, half, n=400):
 def torus_surface(big, small, n=500):
     u, v = grid2(n)
     a, b = 2 * np.pi * u, 2 * np.pi * v
-    return np.stack([(big + small * np.cos(b)) * np.cos(a), (big + small * np.cos(b)) * np.sin(a), small * np.sin(b)], 1)
+    return np.stack(
+        [(big + small * np.cos(b)) * np.cos(a), (big + small * np.cos(b)) * np.sin(a), small * np.sin(b)], 1
+    )
 
 
 CAPSULE_HALF = 0.5 * np.linalg.norm((0.4, 0.1, 0.2))

@@ -135,12 +135,21 @@ coefficient = 0.01
     "body, expected",
     [
         ('[[colliders]]\ntype = "mesh"\npath = "missing.obj"\n', "missing.obj' no such mesh file"),
-        ('[[colliders]]\ntype = "box"\nsize = [1, 0, 1]\n', "colliders[0].size[1]: 0 input should be greater than 0 [m]"),
+        (
+            '[[colliders]]\ntype = "box"\nsize = [1, 0, 1]\n',
+            "colliders[0].size[1]: 0 input should be greater than 0 [m]",
+        ),
         ('[[colliders]]\ntype = "torus"\nkeyframes = [{ t = 1.0 }, { t = 0.5 }]\n', "times must increase"),
         ('[[colliders]]\ntype = "sphere"\nvelocity = [1, 0, 0]\nkeyframes = [{ t = 1.0 }]\n', "not both"),
         ('[[forces]]\ntype = "wind"\nvelocity = [1, 0, 0]\nmodel = "magic"\n', "forces[0].model: 'magic'"),
-        ('[[forces]]\ntype = "drag"\ncoefficient = -1\n', "forces[0].coefficient: -1 input should be greater than or equal to 0 [N s/m]"),
-        ('[[forces]]\ntype = "wind"\nvelocty = [1, 0, 0]\n', "forces[0].velocty: unknown key; did you mean 'velocity'?"),
+        (
+            '[[forces]]\ntype = "drag"\ncoefficient = -1\n',
+            "forces[0].coefficient: -1 input should be greater than or equal to 0 [N s/m]",
+        ),
+        (
+            '[[forces]]\ntype = "wind"\nvelocty = [1, 0, 0]\n',
+            "forces[0].velocty: unknown key; did you mean 'velocity'?",
+        ),
     ],
 )
 def test_bad_colliders_and_forces(tmp_path, body, expected):

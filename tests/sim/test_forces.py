@@ -51,7 +51,9 @@ def test_aerodynamic_force_uses_the_relative_air_velocity():
 def test_no_nan_from_degenerate_triangles_or_still_air():
     flat = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]])  # zero area
     for model in ("normal", "aerodynamic"):
-        assert np.array_equal(triangle_forces(ForceWind(velocity=(1.0, 2.0, 3.0), model=model), x=flat), np.zeros((3, 3)))
+        assert np.array_equal(
+            triangle_forces(ForceWind(velocity=(1.0, 2.0, 3.0), model=model), x=flat), np.zeros((3, 3))
+        )
         assert np.array_equal(triangle_forces(ForceWind(velocity=(0.0, 0.0, 0.0), model=model)), np.zeros((3, 3)))
 
 

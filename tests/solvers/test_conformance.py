@@ -79,9 +79,7 @@ def collider_sets():
             ColliderCapsule(p0=(0.1, -0.3, 0.6), p1=(0.4, -0.2, 0.5), radius=0.08),
             ColliderTorus(center=(-0.25, -0.25, 0.55), major_radius=0.15, minor_radius=0.05),
         ),
-        "moving sphere": (
-            ColliderSphere(center=(0.0, 0.0, 0.3), radius=0.3, motion=Motion(velocity=(0.0, 0.0, 0.6))),
-        ),
+        "moving sphere": (ColliderSphere(center=(0.0, 0.0, 0.3), radius=0.3, motion=Motion(velocity=(0.0, 0.0, 0.6))),),
         "mesh": (ColliderMesh(field=field, translate=(0.0, 0.0, 0.5), thickness=0.01),),
     }
 

@@ -1,11 +1,11 @@
 """Numba's on-disk kernel cache, keyed on every clothsim source file instead of only the caller's.
 
 ``@njit(cache=True)`` stamps a cached kernel with the source of the file that defines it. Solver
-kernels inline helpers from other modules (``spring_force``, ``resolve_contact``, ``collider_sdf``),
-so after an edit to a helper numba would go on loading stale machine code. ``install()`` puts three
-locators in front of numba's own (honouring NUMBA_CACHE_DIR as numba does), for clothsim files only, whose stamp hashes all of the package's
-sources: any edit recompiles every kernel once. If a numba release renames these internals, the
-default (per-file) caching stays in place.
+kernels inline helpers from other modules (``spring_force``, ``resolve_contact``, ``shape_sdf``), so
+after an edit to a helper numba would go on loading stale machine code. ``install()`` puts three
+locators in front of numba's own (honouring NUMBA_CACHE_DIR as numba does), for clothsim files only,
+whose stamp hashes all of the package's sources: any edit recompiles every kernel once. If a numba
+release renames these internals, the default (per-file) caching stays in place.
 """
 
 import functools

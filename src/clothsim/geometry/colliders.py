@@ -16,7 +16,14 @@ from clothsim.core.linalg import quaternion_from_matrix, rotation_between, rotat
 from clothsim.core.types import FloatArray, Vec3Array
 from clothsim.geometry import sdf
 from clothsim.geometry.distance_field import DistanceField
-from clothsim.geometry.motion import KEYFRAME_WIDTH, MOTION_WIDTH, POSE_WIDTH, collider_pose, to_local, to_world_direction
+from clothsim.geometry.motion import (
+    KEYFRAME_WIDTH,
+    MOTION_WIDTH,
+    POSE_WIDTH,
+    collider_pose,
+    to_local,
+    to_world_direction,
+)
 
 Vec3 = tuple[float, float, float]
 Z_AXIS = (0.0, 0.0, 1.0)
@@ -146,7 +153,7 @@ class ColliderSphere(ColliderBase):
 
 @dataclass(frozen=True, kw_only=True)
 class ColliderBox(ColliderBase):
-    """A solid box with full extents ``size`` [m] about ``center`` [m], rotated by ``rotation`` [deg, x then y then z]."""
+    """A solid box of full extents ``size`` [m] about ``center`` [m], turned by ``rotation`` [deg, x, y, z]."""
 
     center: Vec3 = (0.0, 0.0, 0.0)
     size: Vec3 = (1.0, 1.0, 1.0)

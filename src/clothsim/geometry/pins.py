@@ -10,8 +10,7 @@ _EDGES = {"left", "right", "bottom", "top"}
 _RANGE = re.compile(r"^(\d+)(?:-(\d+))?$")
 
 SELECTOR_HELP = (
-    '"edge:left|right|bottom|top", "corner:left-bottom|right-bottom|left-top|right-top", '
-    '"i:A-B", "j:A-B" or "index:K"'
+    '"edge:left|right|bottom|top", "corner:left-bottom|right-bottom|left-top|right-top", "i:A-B", "j:A-B" or "index:K"'
 )
 
 

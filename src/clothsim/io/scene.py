@@ -107,7 +107,9 @@ def _apply_override(data: dict[str, Any], override: str) -> None:
         if isinstance(part, int):
             if not isinstance(node, list) or part >= len(node):
                 size = len(node) if isinstance(node, list) else 0
-                raise SceneError(f"--set {key}: {where} does not exist ({_format_loc(parts[:depth])} has {size} entries)")
+                raise SceneError(
+                    f"--set {key}: {where} does not exist ({_format_loc(parts[:depth])} has {size} entries)"
+                )
         elif not isinstance(node, dict):
             raise SceneError(f"--set {key}: {_format_loc(parts[:depth])} is not a table")
         if last:

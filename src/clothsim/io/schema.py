@@ -75,13 +75,17 @@ Positive = Annotated[float, Field(gt=0)]
 class KeyframeSection(Section):
     t: float = Field(ge=0, description="Time of this pose [s]")
     center: Vec3 | None = Field(None, description="Collider centre at t [m]; default: its scene position")
-    rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about the centre on top of its own, x then y then z [deg]")
+    rotation: Vec3 = Field(
+        (0.0, 0.0, 0.0), description="Rotation about the centre on top of its own, x then y then z [deg]"
+    )
 
 
 class ColliderBase(Section):
     thickness: float = Field(0.002, ge=0, description="Contact offset kept from the surface [m]")
     friction: float = Field(0.3, ge=0, description="Static Coulomb friction coefficient [-]")
-    kinetic_friction: float | None = Field(None, ge=0, description="Sliding Coulomb coefficient, default = friction [-]")
+    kinetic_friction: float | None = Field(
+        None, ge=0, description="Sliding Coulomb coefficient, default = friction [-]"
+    )
     velocity: Vec3 = Field((0.0, 0.0, 0.0), description="Velocity of the collider's centre [m/s]")
     angular_velocity: Vec3 = Field((0.0, 0.0, 0.0), description="Spin about the centre, world axes [rad/s]")
     keyframes: list[KeyframeSection] = Field([], description="Poses over time (instead of velocities)")
@@ -169,7 +173,9 @@ class GustSection(Section):
 class WindSection(Section):
     type: Literal["wind"]
     velocity: Vec3 = Field(description="Mean wind velocity [m/s]")
-    model: Literal["aerodynamic", "normal"] = Field("aerodynamic", description="Flat-plate drag and lift, or the original normal rule")
+    model: Literal["aerodynamic", "normal"] = Field(
+        "aerodynamic", description="Flat-plate drag and lift, or the original normal rule"
+    )
     strength: float = Field(1.0, ge=0, description="normal model only: force per (normal . wind) [N s/m^3]")
     air_density: float = Field(1.2, gt=0, description="Air density [kg/m^3]")
     drag_coefficient: float = Field(1.2, ge=0, description="Drag coefficient C_d [-]")

@@ -44,9 +44,7 @@ class Gust:
         rng = np.random.default_rng(self.seed)
         directions = rng.normal(size=(GUST_MODES, 3))
         directions /= np.linalg.norm(directions, axis=1, keepdims=True)
-        return np.column_stack(
-            [directions, rng.uniform(0.5, 1.5, GUST_MODES), rng.uniform(0.0, 2 * np.pi, GUST_MODES)]
-        )
+        return np.column_stack([directions, rng.uniform(0.5, 1.5, GUST_MODES), rng.uniform(0.0, 2 * np.pi, GUST_MODES)])
 
 
 @dataclass(frozen=True)

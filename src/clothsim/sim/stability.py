@@ -26,9 +26,7 @@ def stiffness_matrix(model: Model, spring_stiffness: npt.ArrayLike) -> sp.csr_ma
         cols.append((3 * second[:, None, None] + b).ravel())
         values.append((sign * block).ravel())
     size = 3 * model.particle_count
-    return sp.csr_matrix(
-        (np.concatenate(values), (np.concatenate(rows), np.concatenate(cols))), shape=(size, size)
-    )
+    return sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(cols))), shape=(size, size))
 
 
 def largest_eigenvalue(model: Model, spring_stiffness: npt.ArrayLike, weight: npt.ArrayLike) -> float:

@@ -43,4 +43,6 @@ def initial_state(model: Model, *, x: npt.ArrayLike | None = None, v: npt.ArrayL
 
 def update_collider_poses(model: Model, state: State) -> None:
     """Write every collider's pose at ``state.t`` into ``state.collider_pose``."""
-    collider_poses(state.t, model.collider_rest_pose, model.collider_motion, model.collider_keyframes, state.collider_pose)
+    collider_poses(
+        state.t, model.collider_rest_pose, model.collider_motion, model.collider_keyframes, state.collider_pose
+    )

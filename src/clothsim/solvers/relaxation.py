@@ -25,9 +25,10 @@ class SolverRelaxation:
 
     It has no velocity: it ignores mass, the time step, damping, spring stiffness, friction and
     external forces (wind, drag), and writes ``v = 0``. Colliders are projected at their pose at the
-    end of the step, without continuous detection. Its units are per step, not SI. Linearised about the rest state it is a Jacobi
-    iteration ``x += small_amount * A x`` with ``A`` the stiffness matrix of springs ``1/L0``; it is
-    stable while ``small_amount < 2 / lambda_max(A)`` (``run_warnings`` computes the bound).
+    end of the step, without continuous detection. Its units are per step, not SI. Linearised about
+    the rest state it is a Jacobi iteration ``x += small_amount * A x`` with ``A`` the stiffness
+    matrix of springs ``1/L0``; it is stable while ``small_amount < 2 / lambda_max(A)``
+    (``run_warnings`` computes the bound).
 
     Attributes:
         gravity_step: Distance every free particle moves along gravity per step [m/step].

@@ -7,8 +7,8 @@ import numpy as np
 from numba import njit, prange
 
 from clothsim.sim.contacts import resolve_contact
-from clothsim.sim.model import Model
 from clothsim.sim.forces import external_force
+from clothsim.sim.model import Model
 from clothsim.sim.springs import spring_force
 from clothsim.sim.stability import largest_eigenvalue
 from clothsim.sim.state import State, update_collider_poses
@@ -92,7 +92,16 @@ def symplectic_euler_kernel(
         fx, fy, fz = spring_force(p, x_in, neighbour_offset, neighbour, neighbour_spring, rest_length, stiffness)
         if force_kind.shape[0]:
             ex, ey, ez = external_force(
-                p, x_in, v_in, t, triangles, vertex_triangle_offset, vertex_triangle, force_kind, force_params, force_gusts
+                p,
+                x_in,
+                v_in,
+                t,
+                triangles,
+                vertex_triangle_offset,
+                vertex_triangle,
+                force_kind,
+                force_params,
+                force_gusts,
             )
             fx += ex
             fy += ey
