@@ -16,15 +16,17 @@ from clothsim.sim.state import State, update_collider_poses
 
 @dataclass(frozen=True)
 class SolverSymplecticEuler:
-    """Symplectic Euler on Hooke springs, gravity and mass-proportional air damping.
+    """Symplectic Euler on Hooke springs, external forces, gravity and mass-proportional air damping.
 
     Per step, for every free particle::
 
-        v_new = (v + dt * (f_springs / m + g)) / (1 + c dt)
+        v_new = (v + dt * ((f_springs + f_external) / m + g)) / (1 + c dt)
         x_new = x + dt * v_new
 
-    then contact: projection onto each collider's surface plus thickness, removal of the velocity
-    into it and Coulomb friction (``clothsim.sim.contacts.resolve_contact``). With ``c = 0`` free
+    then contact, collider by collider: the step is swept in the collider's frame (no tunnelling
+    through thin or fast colliders), the particle is put on the surface plus thickness, and the
+    velocity into the surface is removed and Coulomb friction applied, relative to the moving surface
+    (``clothsim.sim.contacts.resolve_contact``). With ``c = 0`` free
     fall is exact at the discrete level, ``x_n = x0 + v0 n dt + g dt^2 n (n + 1) / 2``, and linear
     and angular momentum of the springs are conserved to round-off. The damping ``-c m v`` is taken
     implicitly, so it never destabilises. Stable while ``dt < 2 / omega_max``, ``omega_max`` the
