@@ -1,8 +1,10 @@
 """The composition root: scene -> model and solver -> frames -> files."""
 
-import json
+import contextlib
 import os
 import platform
+import signal
+import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -13,25 +15,24 @@ import numpy as np
 import scipy
 
 from clothsim import __version__
-from clothsim.core.errors import SceneError, SimulationError
+from clothsim.core.errors import Interrupted, SceneError, SimulationError
 from clothsim.core.linalg import quaternion_from_matrix
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import lumped_vertex_area
 from clothsim.geometry.pins import select_pinned
 from clothsim.geometry.stencil import SpringClass, grid_springs
-from clothsim.io.atomic import atomic_write
+from clothsim.io.atomic import write_json
+from clothsim.io.checkpoint import read_checkpoint, scene_digest, write_checkpoint
 from clothsim.io.scene import scene_to_toml
 from clothsim.io.scene_objects import colliders_from_scene, forces_from_scene
 from clothsim.io.schema import Scene
-from clothsim.io.trajectory import Trajectory, write_trajectory
+from clothsim.io.trajectory import Trajectory, read_trajectory, write_trajectory
 from clothsim.io.writers import WRITERS
+from clothsim.sim.diagnostics import diagnose
 from clothsim.sim.model import Model, build_model
 from clothsim.sim.simulate import simulate
 from clothsim.sim.state import State, initial_state
 from clothsim.solvers import Solver, make_solver
-
-RUNAWAY_SPEED = 1000.0
-"""A particle faster than this [m/s] means the run has diverged: no cloth moves that fast."""
 
 
 @dataclass(frozen=True)
@@ -107,79 +108,222 @@ def run_scene(
     *,
     progress: bool = False,
     log: Callable[[str], None] = lambda message: None,
+    checkpoint_every: int = 0,
+    resume: bool = False,
+    force: bool = False,
 ) -> RunResult:
     """Simulate ``scene`` and write trajectory.npz, run.json and ``output.formats`` into ``out_dir``.
 
-    If the run diverges or is interrupted, every frame completed so far is written before the error
-    propagates.
+    Every frame is checked for divergence. If the run diverges or a signal (SIGINT, SIGTERM) stops it,
+    every frame completed so far is written before the error propagates. checkpoint.npz, written with
+    every trajectory.npz, holds the state after its last frame.
+
+    Args:
+        scene: The validated scene.
+        out_dir: Output folder.
+        progress: Show a progress bar on stderr.
+        log: Receives warnings, one line each.
+        checkpoint_every: Also write trajectory.npz and checkpoint.npz every this many frames (0: never).
+        resume: Continue from ``out_dir/checkpoint.npz``; the result is bit-identical to an
+            uninterrupted run. ``output.frames`` may be raised to extend a finished part.
+        force: Run even if the estimated memory exceeds what is available.
 
     Raises:
-        SceneError: The scene cannot be built.
+        SceneError: The scene cannot be built, does not fit in memory, or does not match the checkpoint.
         SimulationError: The run diverged; the message names the frame, the particle and a remedy.
+        Interrupted: A signal stopped the run.
     """
     out = Path(out_dir)
     sim = build_simulation(scene)
     model, solver = sim.model, sim.solver
+    _check_memory(sim, force=force)
     warnings = solver.run_warnings(model, sim.frame_dt, sim.substeps)
     for warning in warnings:
         log(f"warning: {warning}")
-
+    recording = _Recording(sim, scene)
+    if resume:
+        recording.resume(out)
     compile_seconds = _warm_up(sim)
-    x = np.empty((sim.frame_count + 1, model.particle_count, 3), dtype=np.float32)
-    t = np.zeros(sim.frame_count + 1)
-    poses = np.empty((sim.frame_count + 1, *sim.state.collider_pose.shape))
-    x[0], poses[0] = sim.state.x, sim.state.collider_pose
-    done = 0
-    status = "completed"
-    failure: BaseException | None = None
-    bar = _progress_bar(sim, enabled=progress)
+
+    status, failure = "completed", None
+    bar = _progress_bar(sim, recording.frame, enabled=progress)
     start = time.perf_counter()
-    try:
-        for frame, state in enumerate(simulate(model, sim.state, solver, frame_dt=sim.frame_dt,
-                                               substeps=sim.substeps, frame_count=sim.frame_count), 1):  # fmt: skip
-            problem = _divergence(state, frame, warnings)
-            if problem:
-                status, failure = "diverged", SimulationError(problem)
-                break
-            x[frame], t[frame], poses[frame], done = state.x, state.t, state.collider_pose, frame
+    first = recording.frame
+    frames = simulate(model, recording.state, solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
+                      frame_count=sim.frame_count - first, first_frame=first)  # fmt: skip
+    with _stop_signals() as stop:
+        try:
+            for state in frames:
+                frame = recording.frame + 1
+                problem = diagnose(model, state)
+                if problem:
+                    remedy = warnings[0] if warnings else "increase solver.substeps or soften the springs"
+                    message = f"simulation diverged at frame {frame} (t = {state.t:.4g} s): {problem}; {remedy}"
+                    status, failure = "diverged", SimulationError(message)
+                    break
+                recording.add(state)
+                if bar is not None:
+                    rate = (frame - first) * sim.substeps / (time.perf_counter() - start)
+                    bar.set_postfix_str(f"{rate:,.0f} steps/s", refresh=False)
+                    bar.update(1)
+                if checkpoint_every and frame % checkpoint_every == 0 and frame < sim.frame_count:
+                    recording.save(out)
+                if stop.signal_number is not None:
+                    message = f"interrupted after frame {frame}; continue with --resume"
+                    status, failure = "interrupted", Interrupted(message, stop.signal_number)
+                    break
+        except KeyboardInterrupt:  # a signal during the first frame, or no handler in this thread
+            message = f"interrupted after frame {recording.frame}; continue with --resume"
+            status, failure = "interrupted", Interrupted(message, signal.SIGINT)
+        finally:
             if bar is not None:
-                elapsed = time.perf_counter() - start
-                bar.set_postfix_str(f"{frame * sim.substeps / elapsed:,.0f} steps/s", refresh=False)
-                bar.update(1)
-    except KeyboardInterrupt as interrupt:
-        status, failure = "interrupted", interrupt
-    finally:
-        if bar is not None:
-            bar.close()
+                bar.close()
     wall = time.perf_counter() - start
 
-    centers, quaternions = _collider_motion(poses[: done + 1])
-    trajectory = Trajectory(
-        x=x[: done + 1], t=t[: done + 1], triangles=model.triangles, x_rest=model.x_rest,
-        uv=model.uv, scene=scene_to_toml(scene), colliders_x=centers, colliders_q=quaternions,
-    )  # fmt: skip
-    write_trajectory(out / "trajectory.npz", trajectory)
-    for name in scene.output.formats:
-        if name in WRITERS:
-            WRITERS[name](out, trajectory)
-    steps = done * sim.substeps
+    trajectory = recording.save(out)
+    if status == "completed":
+        for name in scene.output.formats:
+            if name in WRITERS:
+                WRITERS[name](out, trajectory)
+    steps = (recording.frame - first) * sim.substeps
     result = RunResult(
-        out_dir=out, frames=done, steps=steps, wall_seconds=wall,
+        out_dir=out, frames=recording.frame, steps=steps, wall_seconds=wall,
         steps_per_second=steps / wall if wall > 0 else 0.0, warnings=warnings,
     )  # fmt: skip
-    _write_report(out / "run.json", scene, sim, result, status, compile_seconds, failure)
+    write_json(out / "run.json", _report(scene, sim, result, status, compile_seconds, failure, first))
     if failure is not None:
         raise failure
     return result
 
 
-def _collider_motion(poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Split pose rows (frames, C, POSE_WIDTH) into centres (frames, C, 3) and quaternions (frames, C, 4)."""
-    frames, count = poses.shape[:2]
-    quaternions = np.array(
-        [quaternion_from_matrix(row[3:12].reshape(3, 3)) for row in poses.reshape(-1, poses.shape[2])]
+CHECKPOINT = "checkpoint.npz"
+
+
+class _Recording:
+    """The frames of a run so far, in preallocated arrays, and the state after the last one."""
+
+    def __init__(self, sim: Simulation, scene: Scene) -> None:
+        model, count = sim.model, sim.frame_count + 1
+        self.scene_text = scene_to_toml(scene)
+        # a checkpoint fits any scene that differs at most in the number of frames, so runs can be extended
+        any_length = scene.model_copy(update={"output": scene.output.model_copy(update={"frames": 1})})
+        self.resume_key = scene_to_toml(any_length)
+        self.model, self.frame_dt = model, sim.frame_dt
+        self.x = np.empty((count, model.particle_count, 3), dtype=np.float32)
+        self.t = np.zeros(count)
+        self.colliders_x = np.empty((count, len(model.colliders), 3))
+        self.colliders_q = np.empty((count, len(model.colliders), 4))
+        self.frame = -1
+        self.add(sim.state)
+
+    def add(self, state: State) -> None:
+        """Record the state after the next frame."""
+        self.frame += 1
+        k = self.frame
+        self.x[k], self.t[k], self.state = state.x, state.t, state
+        self.colliders_x[k] = state.collider_pose[:, :3]
+        for c, pose in enumerate(state.collider_pose):
+            self.colliders_q[k, c] = quaternion_from_matrix(pose[3:12].reshape(3, 3))
+
+    def trajectory(self) -> Trajectory:
+        k = self.frame + 1
+        return Trajectory(
+            x=self.x[:k], t=self.t[:k], triangles=self.model.triangles, x_rest=self.model.x_rest, uv=self.model.uv,
+            scene=self.scene_text, colliders_x=self.colliders_x[:k], colliders_q=self.colliders_q[:k],
+        )  # fmt: skip
+
+    def save(self, out: Path) -> Trajectory:
+        """Write trajectory.npz, then the checkpoint that continues it."""
+        trajectory = self.trajectory()
+        write_trajectory(out / "trajectory.npz", trajectory)
+        write_checkpoint(out / CHECKPOINT, self.frame, self.state, self.resume_key)
+        return trajectory
+
+    def resume(self, out: Path) -> None:
+        """Continue from ``out/checkpoint.npz`` and the frames before it in ``out/trajectory.npz``."""
+        saved = read_checkpoint(out / CHECKPOINT)
+        if saved.scene_digest != scene_digest(self.resume_key):
+            raise SceneError(f"{out / CHECKPOINT}: written for a different scene; only output.frames may change")
+        if saved.frame >= len(self.t) - 1:
+            raise SceneError(f"{out / CHECKPOINT}: already {saved.frame} frames; ask for more with output.frames")
+        try:
+            previous = read_trajectory(out / "trajectory.npz")
+        except (OSError, KeyError, ValueError) as error:
+            message = f"{out / 'trajectory.npz'}: cannot read the frames before the checkpoint: {error}"
+            raise SceneError(message) from None
+        if previous.frame_count < saved.frame or previous.x.shape[1:] != self.x.shape[1:]:
+            raise SceneError(f"{out / 'trajectory.npz'}: does not hold the {saved.frame} frames of the checkpoint")
+        k = saved.frame + 1
+        self.x[:k], self.t[:k] = previous.x[:k], previous.t[:k]
+        self.colliders_x[:k], self.colliders_q[:k] = previous.colliders_x[:k], previous.colliders_q[:k]
+        self.frame, self.state = saved.frame, saved.state
+
+
+def _check_memory(sim: Simulation, *, force: bool) -> None:
+    """Refuse a run whose recorded frames would not fit in the memory available (unless forced)."""
+    model = sim.model
+    frames = sim.frame_count + 1
+    needed = (
+        frames * model.particle_count * 3 * 4 * 2  # positions in float32, and their copy while writing
+        + frames * len(model.colliders) * 7 * 8
+        + model.particle_count * 3 * 8 * 8  # states and buffers
+        + model.spring_count * 8 * 6  # springs, both CSR directions
     )
-    return poses[:, :, :3].copy(), quaternions.reshape(frames, count, 4)
+    available = _available_memory()
+    if available is not None and needed > available and not force:
+        raise SceneError(
+            f"this run needs about {_size(needed)} of memory ({model.particle_count} particles x {frames} frames) "
+            f"but {_size(available)} are available: lower output.frames or cloth.resolution, or pass --force"
+        )
+
+
+def _size(count: int) -> str:
+    """Return a byte count for people: '25.5 MB', '3.2 GB'."""
+    return f"{count / 1e9:.3g} GB" if count >= 1e9 else f"{count / 1e6:.3g} MB"
+
+
+def _available_memory() -> int | None:
+    """Return the memory available to a new allocation [bytes], or None where unknown."""
+    try:
+        with open("/proc/meminfo") as info:
+            for line in info:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+class _StopRequest:
+    signal_number: int | None = None
+
+
+@contextlib.contextmanager
+def _stop_signals():
+    """While running, turn the first SIGINT or SIGTERM into a request to stop after the current frame.
+
+    A second signal acts as usual (KeyboardInterrupt, or termination).
+    """
+    request = _StopRequest()
+    if threading.current_thread() is not threading.main_thread():
+        yield request
+        return
+    previous = {number: signal.getsignal(number) for number in (signal.SIGINT, signal.SIGTERM)}
+
+    def handle(number, _frame):
+        request.signal_number = number
+        signal.signal(number, previous[number])
+
+    for number in previous:
+        signal.signal(number, handle)
+    try:
+        yield request
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
 
 
 def _warm_up(sim: Simulation) -> float:
@@ -190,45 +334,30 @@ def _warm_up(sim: Simulation) -> float:
     return time.perf_counter() - start
 
 
-def _divergence(state: State, frame: int, warnings: list[str]) -> str | None:
-    """Return a diagnosis if the state is not finite or runs away, else None."""
-    speed = np.sqrt(np.einsum("ij,ij->i", state.v, state.v))
-    finite = np.isfinite(state.x).all(axis=1) & np.isfinite(speed)
-    if finite.all() and speed.max(initial=0.0) <= RUNAWAY_SPEED:
-        return None
-    if not finite.all():
-        worst = int(np.flatnonzero(~finite)[0])
-        what = "a non-finite position or velocity"
-    else:
-        worst = int(np.argmax(speed))
-        what = f"speed {speed[worst]:.3g} m/s (> {RUNAWAY_SPEED:g} m/s)"
-    remedy = warnings[0] if warnings else "increase solver.substeps or soften the springs"
-    return f"simulation diverged at frame {frame} (t = {state.t:.4g} s): particle {worst} has {what}; {remedy}"
-
-
-def _progress_bar(sim: Simulation, *, enabled: bool):
+def _progress_bar(sim: Simulation, done: int, *, enabled: bool):
     if not enabled:
         return None
     from tqdm import tqdm
 
-    return tqdm(total=sim.frame_count, unit="frame", desc="simulating", dynamic_ncols=True, leave=True)
+    return tqdm(total=sim.frame_count, initial=done, unit="frame", desc="simulating", dynamic_ncols=True)
 
 
-def _write_report(
-    path: Path,
+def _report(
     scene: Scene,
     sim: Simulation,
     result: RunResult,
     status: str,
     compile_seconds: float,
     failure: BaseException | None,
-) -> None:
+    resumed_from: int,
+) -> dict:
+    """Return run.json's content."""
     model = sim.model
-    report = {
+    return {
         "version": __version__,
         "scene": scene.name,
         "status": status,
-        "error": str(failure) if isinstance(failure, SimulationError) else None,
+        "error": str(failure) if failure is not None else None,
         "solver": sim.solver.name,
         "particle_count": model.particle_count,
         "spring_count": model.spring_count,
@@ -236,15 +365,16 @@ def _write_report(
         "collider_count": len(model.colliders),
         "frames": result.frames,
         "frames_requested": sim.frame_count,
+        "resumed_from_frame": resumed_from,
         "substeps": sim.substeps,
         "steps": result.steps,
         "dt": sim.frame_dt / sim.substeps,
         "wall_seconds": result.wall_seconds,
         "compile_seconds": compile_seconds,
         "steps_per_second": result.steps_per_second,
-        "simulated_seconds_per_wall_second": result.frames * sim.frame_dt / result.wall_seconds
-        if result.wall_seconds > 0
-        else 0.0,
+        "simulated_seconds_per_wall_second": (
+            result.steps / sim.substeps * sim.frame_dt / result.wall_seconds if result.wall_seconds > 0 else 0.0
+        ),
         "warnings": result.warnings,
         "formats": ["npz", *[name for name in scene.output.formats if name in WRITERS]],
         "environment": {
@@ -257,6 +387,3 @@ def _write_report(
             "machine": platform.machine(),
         },
     }
-    with atomic_write(path) as stream:
-        json.dump(report, stream, indent=2)
-        stream.write("\n")

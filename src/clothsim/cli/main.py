@@ -5,9 +5,9 @@ import sys
 from pathlib import Path
 
 from clothsim import __version__
-from clothsim.core.errors import SceneError, SimulationError
+from clothsim.core.errors import Interrupted, SceneError, SimulationError
 
-EXIT_OK, EXIT_BAD_INPUT, EXIT_FAILED, EXIT_INTERRUPTED = 0, 2, 3, 130
+EXIT_OK, EXIT_BAD_INPUT, EXIT_FAILED = 0, 2, 3  # interrupted: 128 + the signal number
 
 
 class _Parser(argparse.ArgumentParser):
@@ -28,12 +28,17 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                      help="override a scene key, e.g. --set solver.substeps=20 (repeatable)")  # fmt: skip
     run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument("--checkpoint-every", type=int, default=0, metavar="N",
+                     help="write trajectory.npz and checkpoint.npz every N frames")  # fmt: skip
+    run.add_argument("--resume", action="store_true", help="continue the interrupted run in --out")
+    run.add_argument("--force", action="store_true", help="run even if the memory estimate exceeds what is free")
 
     check = commands.add_parser("check", help="validate a scene without running it")
     check.add_argument("scene", nargs="?", default=None, help="a scene file or built-in name")
     check.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
 
     commands.add_parser("scenes", help="list the built-in scenes")
+    commands.add_parser("schema", help="print the JSON schema of scene files")
     return parser
 
 
@@ -47,6 +52,8 @@ def main(argv: list[str] | None = None) -> int:
             return _scenes()
         if args.command == "check":
             return _check(args)
+        if args.command == "schema":
+            return _schema()
         return _run(args)
     except SceneError as error:
         print(f"clothsim: error: {error}", file=sys.stderr)
@@ -54,9 +61,9 @@ def main(argv: list[str] | None = None) -> int:
     except SimulationError as error:
         print(f"clothsim: failed: {error}", file=sys.stderr)
         return EXIT_FAILED
-    except KeyboardInterrupt:
-        print("clothsim: interrupted; the frames completed so far are written", file=sys.stderr)
-        return EXIT_INTERRUPTED
+    except Interrupted as error:
+        print(f"clothsim: {error}", file=sys.stderr)
+        return 128 + error.signal_number
 
 
 def _scenes() -> int:
@@ -84,13 +91,32 @@ def _check(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _schema() -> int:
+    import json
+
+    from clothsim.io.schema import Scene
+
+    print(json.dumps(Scene.model_json_schema(), indent=2))
+    return EXIT_OK
+
+
 def _run(args: argparse.Namespace) -> int:
     from clothsim.io.scene import load_scene
     from clothsim.run import run_scene
 
     scene = load_scene(args.scene, args.overrides)
     out = args.out if args.out is not None else Path("out") / scene.name
-    result = run_scene(scene, out, progress=not args.quiet, log=lambda line: print(line, file=sys.stderr))
+    if args.checkpoint_every < 0:
+        raise SceneError(f"--checkpoint-every: {args.checkpoint_every} must be >= 0 frames")
+    result = run_scene(
+        scene,
+        out,
+        progress=not args.quiet,
+        log=lambda line: print(line, file=sys.stderr),
+        checkpoint_every=args.checkpoint_every,
+        resume=args.resume,
+        force=args.force,
+    )
     print(f"{scene.name}: {result.frames} frames, {result.steps} steps in {result.wall_seconds:.2f} s "
           f"({result.steps_per_second:,.0f} steps/s) -> {result.out_dir}")  # fmt: skip
     return EXIT_OK

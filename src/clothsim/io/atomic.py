@@ -28,3 +28,12 @@ def atomic_write(path: str | Path, mode: str = "w") -> Iterator[IO]:
         with contextlib.suppress(FileNotFoundError):
             os.unlink(temporary)
         raise
+
+
+def write_json(path: str | Path, data: object) -> None:
+    """Write ``data`` as indented JSON, atomically."""
+    import json
+
+    with atomic_write(path) as stream:
+        json.dump(data, stream, indent=2)
+        stream.write("\n")

@@ -1,5 +1,6 @@
 """trajectory.npz: the positions of every frame, the format tests, metrics and other tools read."""
 
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,19 +41,32 @@ class Trajectory:
 
 def write_trajectory(path: str | Path, trajectory: Trajectory) -> Path:
     """Write ``trajectory`` to ``path`` (npz) atomically and return the path."""
-    with atomic_write(path, "wb") as stream:
-        np.savez_compressed(
-            stream,
-            x=trajectory.x.astype(np.float32),
-            t=trajectory.t.astype(np.float64),
-            triangles=trajectory.triangles.astype(np.int32),
-            x_rest=trajectory.x_rest,
-            uv=trajectory.uv,
-            scene=np.array(trajectory.scene),
-            colliders_x=trajectory.colliders_x.astype(np.float64),
-            colliders_q=trajectory.colliders_q.astype(np.float64),
-        )
+    write_npz(
+        path,
+        x=trajectory.x.astype(np.float32),
+        t=trajectory.t.astype(np.float64),
+        triangles=trajectory.triangles.astype(np.int32),
+        x_rest=trajectory.x_rest,
+        uv=trajectory.uv,
+        scene=np.array(trajectory.scene),
+        colliders_x=trajectory.colliders_x.astype(np.float64),
+        colliders_q=trajectory.colliders_q.astype(np.float64),
+    )
     return Path(path)
+
+
+def write_npz(path: str | Path, **arrays: np.ndarray) -> None:
+    """Write a compressed ``.npz`` that ``np.load`` reads, atomically and byte for byte reproducibly.
+
+    ``np.savez_compressed`` stamps each member with the current time; here every member gets the same
+    fixed date, so the same arrays always give the same file.
+    """
+    with atomic_write(path, "wb") as stream, zipfile.ZipFile(stream, "w", zipfile.ZIP_DEFLATED) as archive:
+        for name, array in arrays.items():
+            member = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+            member.compress_type = zipfile.ZIP_DEFLATED
+            with archive.open(member, "w", force_zip64=True) as entry:
+                np.lib.format.write_array(entry, np.asanyarray(array), allow_pickle=False)
 
 
 def read_trajectory(path: str | Path) -> Trajectory:

@@ -1,0 +1,33 @@
+"""Divergence checks run after every frame: non-finite values, runaway speed, runaway stretch."""
+
+import numpy as np
+
+from clothsim.sim.model import Model
+from clothsim.sim.state import State
+
+RUNAWAY_SPEED = 1000.0
+"""Speed [m/s] beyond which a cloth particle can only be the product of an unstable step."""
+
+RUNAWAY_STRAIN = 10.0
+"""Spring strain (L - L0) / L0 beyond which the network has blown apart."""
+
+
+def diagnose(model: Model, state: State) -> str | None:
+    """Return what went wrong with ``state`` (naming the worst particle), or None if it is sound."""
+    finite = np.isfinite(state.x).all(axis=1) & np.isfinite(state.v).all(axis=1)
+    if not finite.all():
+        return f"particle {int(np.flatnonzero(~finite)[0])} has a non-finite position or velocity"
+    speed = np.sqrt(np.einsum("ij,ij->i", state.v, state.v))
+    if speed.size and speed.max() > RUNAWAY_SPEED:
+        worst = int(np.argmax(speed))
+        return f"particle {worst} moves at {speed[worst]:.3g} m/s (> {RUNAWAY_SPEED:g} m/s)"
+    if model.spring_count:
+        d = state.x[model.springs[:, 1]] - state.x[model.springs[:, 0]]
+        strain = np.sqrt(np.einsum("ij,ij->i", d, d)) / model.rest_length - 1.0
+        spring = int(np.argmax(strain))
+        if strain[spring] > RUNAWAY_STRAIN:
+            return (
+                f"particle {int(model.springs[spring, 0])} is stretched {strain[spring]:.3g} times its rest "
+                f"length from particle {int(model.springs[spring, 1])} (> {RUNAWAY_STRAIN:g})"
+            )
+    return None
