@@ -82,3 +82,21 @@ def test_console_script_broken_scene_file(tmp_path):
     )
     assert done.returncode == 2
     assert done.stderr.strip() == f"clothsim: error: {broken}: cloth.size[1]: -1.0 input should be greater than 0 [m]"
+
+
+def test_schema_is_json_and_the_reference_is_current(capsys):
+    import pathlib
+
+    code, out, _ = run_cli(capsys, "schema")
+    schema = json.loads(out)
+    assert code == 0 and {"cloth", "material", "solver", "colliders", "forces", "output"} <= set(schema["properties"])
+    code, out, _ = run_cli(capsys, "schema", "--markdown")
+    reference = pathlib.Path(__file__).parents[2] / "docs" / "scenes.md"
+    assert out == reference.read_text(), "docs/scenes.md is stale: clothsim schema --markdown > docs/scenes.md"
+    for key in ("`cloth.resolution`", "`material.springs.bend`", "`colliders[k].major_radius`", "`forces[k].gust.amplitude`"):
+        assert key in out
+
+
+def test_checkpoint_flag_must_be_positive(capsys):
+    code, _, err = run_cli(capsys, "run", "--checkpoint-every", "-2", "--quiet")
+    assert code == 2 and "--checkpoint-every: -2 must be >= 0" in err

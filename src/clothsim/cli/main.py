@@ -38,7 +38,8 @@ def _parser() -> argparse.ArgumentParser:
     check.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
 
     commands.add_parser("scenes", help="list the built-in scenes")
-    commands.add_parser("schema", help="print the JSON schema of scene files")
+    schema = commands.add_parser("schema", help="print the JSON schema of scene files")
+    schema.add_argument("--markdown", action="store_true", help="print the key reference (docs/scenes.md) instead")
     return parser
 
 
@@ -53,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.command == "check":
             return _check(args)
         if args.command == "schema":
-            return _schema()
+            return _schema(args)
         return _run(args)
     except SceneError as error:
         print(f"clothsim: error: {error}", file=sys.stderr)
@@ -91,12 +92,13 @@ def _check(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _schema() -> int:
+def _schema(args: argparse.Namespace) -> int:
     import json
 
+    from clothsim.io.scene_reference import scene_reference
     from clothsim.io.schema import Scene
 
-    print(json.dumps(Scene.model_json_schema(), indent=2))
+    print(scene_reference() if args.markdown else json.dumps(Scene.model_json_schema(), indent=2), end="")
     return EXIT_OK
 
 
