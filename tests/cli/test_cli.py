@@ -93,7 +93,12 @@ def test_schema_is_json_and_the_reference_is_current(capsys):
     code, out, _ = run_cli(capsys, "schema", "--markdown")
     reference = pathlib.Path(__file__).parents[2] / "docs" / "scenes.md"
     assert out == reference.read_text(), "docs/scenes.md is stale: clothsim schema --markdown > docs/scenes.md"
-    for key in ("`cloth.resolution`", "`material.springs.bend`", "`colliders[k].major_radius`", "`forces[k].gust.amplitude`"):
+    for key in (
+        "`cloth.resolution`",
+        "`material.springs.bend`",
+        "`colliders[k].major_radius`",
+        "`forces[k].gust.amplitude`",
+    ):
         assert key in out
 
 

@@ -164,3 +164,19 @@ def test_unreadable_mesh_is_a_scene_error(tmp_path):
     scene = load_scene(write(tmp_path, f'[[colliders]]\ntype = "mesh"\npath = "{broken.name}"\n'))
     with pytest.raises(SceneError, match="broken.stl"):
         build_simulation(scene)
+
+
+@pytest.mark.parametrize(
+    "obj, expected",
+    [
+        ("v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 4\nf 1 2 3\n", "triangle 1 is degenerate"),
+        ("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n", "shared by more than two"),
+    ],
+)
+def test_defective_meshes_name_the_triangle(tmp_path, obj, expected):
+    from clothsim.run import build_simulation
+
+    (tmp_path / "bad.obj").write_text(obj)
+    scene = load_scene(write(tmp_path, '[[colliders]]\ntype = "mesh"\npath = "bad.obj"\n'))
+    with pytest.raises(SceneError, match=f"bad.obj: .*{expected}"):
+        build_simulation(scene)

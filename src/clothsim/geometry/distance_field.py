@@ -29,6 +29,30 @@ class DistanceField:
     margin: float
 
 
+def mesh_problem(vertices: FloatArray, triangles: IndexArray) -> str | None:
+    """Return the first defect that makes a mesh unusable as a collider, naming the triangle, or None.
+
+    Defects: an index out of range, a degenerate (zero-area) triangle, and a non-manifold edge (shared
+    by more than two triangles), which leaves inside and outside undefined.
+    """
+    if triangles.size and (triangles.min() < 0 or triangles.max() >= len(vertices)):
+        bad = int(np.flatnonzero((triangles < 0).any(axis=1) | (triangles >= len(vertices)).any(axis=1))[0])
+        return f"triangle {bad} refers to a vertex that does not exist"
+    a, b, c = vertices[triangles[:, 0]], vertices[triangles[:, 1]], vertices[triangles[:, 2]]
+    twice_area = np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    scale = max(float(np.ptp(vertices, axis=0).max()), 1e-300)
+    degenerate = np.flatnonzero(twice_area <= 1e-14 * scale**2)
+    if degenerate.size:
+        return f"triangle {int(degenerate[0])} is degenerate (zero area)"
+    edges = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
+    _, inverse, counts = np.unique(edges, axis=0, return_inverse=True, return_counts=True)
+    crowded = np.flatnonzero(counts[inverse.ravel()] > 2)
+    if crowded.size:
+        edge, triangle = edges[crowded[0]], int(crowded[0] % len(triangles))
+        return f"triangle {triangle} has an edge ({edge[0]}, {edge[1]}) shared by more than two triangles"
+    return None
+
+
 def is_closed(triangles: IndexArray) -> bool:
     """Return True when every edge is shared by exactly two triangles (a watertight mesh)."""
     edges = np.sort(np.concatenate([triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)

@@ -5,6 +5,7 @@ from pathlib import Path
 import numpy as np
 
 from clothsim.core.errors import SceneError
+from clothsim.geometry.distance_field import mesh_problem
 
 
 def read_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
@@ -14,7 +15,8 @@ def read_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
     recognised as closed).
 
     Raises:
-        SceneError: The file is missing, unreadable, or holds no triangles; the message names it.
+        SceneError: The file is missing, unreadable, holds no triangles, or has a degenerate or
+            non-manifold triangle; the message names the file and the triangle.
     """
     import trimesh
 
@@ -25,6 +27,11 @@ def read_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
         raise SceneError(f"{path}: the file holds no triangles")
     vertices = np.asarray(mesh.vertices, dtype=np.float64)
+    triangles = np.asarray(mesh.faces, dtype=np.int32)
     if not np.isfinite(vertices).all():
-        raise SceneError(f"{path}: a vertex is not finite")
-    return vertices, np.asarray(mesh.faces, dtype=np.int32)
+        bad = int(np.flatnonzero(~np.isfinite(vertices).all(axis=1))[0])
+        raise SceneError(f"{path}: vertex {bad} is not finite")
+    problem = mesh_problem(vertices, triangles)
+    if problem:
+        raise SceneError(f"{path}: {problem}")
+    return vertices, triangles

@@ -6,26 +6,34 @@ Units are written at the end of each description in brackets; error messages quo
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, field_validator, model_validator
 
 from clothsim.geometry.stencil import NEIGHBOURHOODS
 from clothsim.solvers import SOLVERS
 
-Vec3 = tuple[float, float, float]
+
+def _as_tuple(value):
+    """TOML arrays arrive as lists; fixed-length vectors are tuples (strict mode converts nothing else)."""
+    return tuple(value) if isinstance(value, list) else value
+
+
+Positive = Annotated[float, Field(gt=0)]
+Vec3 = Annotated[tuple[float, float, float], BeforeValidator(_as_tuple)]
+Positive3 = Annotated[tuple[Positive, Positive, Positive], BeforeValidator(_as_tuple)]
 
 
 class Section(BaseModel):
-    """A scene table: unknown keys, NaN and infinity are rejected."""
+    """A scene table: unknown keys, NaN and infinity are rejected, and nothing is coerced (no "1" for 1)."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, strict=True)
 
 
 class ClothSection(Section):
     shape: Literal["grid"] = Field("grid", description="Cloth builder: a rectangular particle grid")
-    resolution: tuple[Annotated[int, Field(ge=2)], Annotated[int, Field(ge=2)]] = Field(
-        (32, 32), description="Particles along x (i) and y (j), each >= 2"
-    )
-    size: tuple[Annotated[float, Field(gt=0)], Annotated[float, Field(gt=0)]] = Field(
+    resolution: Annotated[
+        tuple[Annotated[int, Field(ge=2)], Annotated[int, Field(ge=2)]], BeforeValidator(_as_tuple)
+    ] = Field((32, 32), description="Particles along x (i) and y (j), each >= 2")
+    size: Annotated[tuple[Positive, Positive], BeforeValidator(_as_tuple)] = Field(
         (1.0, 1.0), description="Side lengths along x and y [m]"
     )
     center: Vec3 = Field((0.0, 0.0, 1.0), description="Position of the grid's centre [m]")
@@ -69,7 +77,6 @@ def _nonzero(vector: Vec3) -> Vec3:
 
 
 NonzeroVec3 = Annotated[Vec3, AfterValidator(_nonzero)]
-Positive = Annotated[float, Field(gt=0)]
 
 
 class KeyframeSection(Section):
@@ -115,7 +122,7 @@ class SphereSection(ColliderBase):
 class BoxSection(ColliderBase):
     type: Literal["box"]
     center: Vec3 = Field((0.0, 0.0, 0.0), description="Centre [m]")
-    size: tuple[Positive, Positive, Positive] = Field((1.0, 1.0, 1.0), description="Full extents [m]")
+    size: Positive3 = Field((1.0, 1.0, 1.0), description="Full extents [m]")
     rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about x, then y, then z [deg]")
 
 
@@ -145,7 +152,7 @@ class TorusSection(ColliderBase):
 class MeshSection(ColliderBase):
     type: Literal["mesh"]
     path: str = Field(description="OBJ, STL or PLY file; relative to the scene file")
-    scale: Positive | tuple[Positive, Positive, Positive] = Field(1.0, description="Scale of the vertices [-]")
+    scale: Positive | Positive3 = Field(1.0, description="Scale of the vertices [-]")
     rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about the mesh origin, x then y then z [deg]")
     translate: Vec3 = Field((0.0, 0.0, 0.0), description="Where the mesh origin goes [m]")
     resolution: int = Field(64, ge=8, le=256, description="Distance-field nodes along the longest side")
