@@ -59,3 +59,12 @@ def test_obj_sequence_positions_uvs_normals_and_faces(tmp_path):
     np.testing.assert_allclose(vt, trajectory.uv, atol=1e-6)
     np.testing.assert_allclose(vn, vertex_normals(trajectory.x[1].astype(float), trajectory.triangles), atol=1e-6)
     assert np.array_equal(faces[:, :, 0], trajectory.triangles) and np.all(faces[:, :, 0] == faces[:, :, 2])
+
+
+def test_npz_members_carry_a_fixed_date_so_files_repeat_byte_for_byte(tmp_path):
+    import zipfile
+
+    path = write_trajectory(tmp_path / "trajectory.npz", small_trajectory())
+    with zipfile.ZipFile(path) as archive:
+        assert {member.date_time for member in archive.infolist()} == {(1980, 1, 1, 0, 0, 0)}
+        assert all(member.compress_type == zipfile.ZIP_DEFLATED for member in archive.infolist())

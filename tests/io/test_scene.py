@@ -180,3 +180,17 @@ def test_defective_meshes_name_the_triangle(tmp_path, obj, expected):
     scene = load_scene(write(tmp_path, '[[colliders]]\ntype = "mesh"\npath = "bad.obj"\n'))
     with pytest.raises(SceneError, match=f"bad.obj: .*{expected}"):
         build_simulation(scene)
+
+
+@pytest.mark.parametrize(
+    "override, expected",
+    [
+        ("material.density=true", "material.density: True input should be a valid number"),
+        ("material.density='0.2'", "material.density: '0.2' input should be a valid number"),
+        ("solver.substeps=2.0", "solver.substeps: 2.0 input should be a valid integer"),
+        ("cloth.neighbourhood=8.0", "cloth.neighbourhood: 8.0 input should be 4, 8 or 24"),
+        ("cloth.resolution=[4, 4.5]", "cloth.resolution[1]: 4.5 input should be a valid integer"),
+    ],
+)
+def test_nothing_is_coerced(override, expected):
+    assert expected in error_of("sphere", [override])

@@ -21,3 +21,13 @@ def test_bad_loop_arguments():
     model = grid_model((3, 3))
     with pytest.raises(ValueError, match="substeps"):
         next(simulate(model, initial_state(model), make_solver("relaxation"), frame_dt=0.1, substeps=0, frame_count=1))
+
+
+def test_frame_times_count_from_the_first_frame_given():
+    model = grid_model((3, 3))
+    start = initial_state(model)
+    start.t = 5.0  # a state after 10 frames of 0.5 s
+    frames = simulate(model, start, make_solver("relaxation"), frame_dt=0.5, substeps=2, frame_count=2, first_frame=10)
+    assert [frame.t for frame in frames] == [5.5, 6.0]
+    frames = simulate(model, start, make_solver("relaxation"), frame_dt=0.5, substeps=2, frame_count=1)
+    assert [frame.t for frame in frames] == [5.5]

@@ -17,6 +17,13 @@ def _as_tuple(value):
     return tuple(value) if isinstance(value, list) else value
 
 
+def _integer(value):
+    """Literal choices compare equal to floats (8.0 == 8); a count must be written as an integer."""
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise ValueError("input should be 4, 8 or 24")
+    return value
+
+
 Positive = Annotated[float, Field(gt=0)]
 Vec3 = Annotated[tuple[float, float, float], BeforeValidator(_as_tuple)]
 Positive3 = Annotated[tuple[Positive, Positive, Positive], BeforeValidator(_as_tuple)]
@@ -38,7 +45,9 @@ class ClothSection(Section):
     )
     center: Vec3 = Field((0.0, 0.0, 1.0), description="Position of the grid's centre [m]")
     rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about x, then y, then z [deg]")
-    neighbourhood: Literal[4, 8, 24] = Field(24, description=f"Spring stencil, one of {NEIGHBOURHOODS}")
+    neighbourhood: Annotated[Literal[4, 8, 24], BeforeValidator(_integer)] = Field(
+        24, description=f"Spring stencil, one of {NEIGHBOURHOODS}"
+    )
     pin: list[str] = Field(
         [], description='Pinned particles: "edge:left", "corner:left-top", "i:A-B", "j:A-B", "index:K"'
     )
