@@ -91,9 +91,10 @@ def test_memory_estimate_refuses_unless_forced(tmp_path, monkeypatch):
     with pytest.raises(SceneError, match=r"needs about 25.\d MB .*but 10 MB are available.* pass --force"):
         run_scene(big, tmp_path)
     assert not (tmp_path / "trajectory.npz").exists()
-    small = load_scene("sphere", ["output.frames=2", "cloth.resolution=[4, 4]"])
+    small = load_scene("sphere", ["output.frames=2", "cloth.resolution=[4, 4]", "output.formats=[]"])
     assert run_scene(small, tmp_path).frames == 2
-    assert run_scene(load_scene("sphere", ["output.frames=1000", "cloth.resolution=[4, 4]"]), tmp_path).frames == 1000
+    no_preview = ["output.frames=1000", "cloth.resolution=[4, 4]", "output.formats=[]"]
+    assert run_scene(load_scene("sphere", no_preview), tmp_path).frames == 1000
     assert run_scene(big.model_copy(update={"output": big.output.model_copy(update={"frames": 3})}), tmp_path,
                      force=True).frames == 3  # fmt: skip
 

@@ -21,6 +21,7 @@ from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import lumped_vertex_area
 from clothsim.geometry.pins import select_pinned
 from clothsim.geometry.stencil import SpringClass, grid_springs
+from clothsim.io.animation import Animation, shapes_of
 from clothsim.io.atomic import write_json
 from clothsim.io.checkpoint import read_checkpoint, scene_digest, write_checkpoint
 from clothsim.io.scene import scene_to_toml
@@ -28,6 +29,7 @@ from clothsim.io.scene_objects import colliders_from_scene, forces_from_scene
 from clothsim.io.schema import Scene
 from clothsim.io.trajectory import Trajectory, read_trajectory, write_trajectory
 from clothsim.io.writers import WRITERS
+from clothsim.render.preview import write_previews
 from clothsim.sim.diagnostics import diagnose
 from clothsim.sim.model import Model, build_model
 from clothsim.sim.simulate import simulate
@@ -182,9 +184,12 @@ def run_scene(
 
     trajectory = recording.save(out)
     if status == "completed":
+        animation = Animation(name=scene.name, trajectory=trajectory, fps=scene.output.fps,
+                              colliders=shapes_of(model.colliders, [c.type for c in scene.colliders]))  # fmt: skip
         for name in scene.output.formats:
             if name in WRITERS:
-                WRITERS[name](out, trajectory)
+                WRITERS[name](out, animation)
+        write_previews(out, animation, scene.output.formats, size=scene.output.resolution)
     steps = (recording.frame - first) * sim.substeps
     result = RunResult(
         out_dir=out, frames=recording.frame, steps=steps, wall_seconds=wall,
@@ -376,7 +381,7 @@ def _report(
             result.steps / sim.substeps * sim.frame_dt / result.wall_seconds if result.wall_seconds > 0 else 0.0
         ),
         "warnings": result.warnings,
-        "formats": ["npz", *[name for name in scene.output.formats if name in WRITERS]],
+        "formats": ["npz", *[name for name in scene.output.formats if name != "npz"]],
         "environment": {
             "python": platform.python_version(),
             "numpy": np.__version__,

@@ -3,6 +3,7 @@ import pytest
 
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import vertex_normals
+from clothsim.io.animation import Animation
 from clothsim.io.atomic import atomic_write
 from clothsim.io.obj import write_obj_sequence
 from clothsim.io.trajectory import Trajectory, read_trajectory, write_trajectory
@@ -52,7 +53,7 @@ def read_obj(path):
 
 def test_obj_sequence_positions_uvs_normals_and_faces(tmp_path):
     trajectory = small_trajectory()
-    paths = write_obj_sequence(tmp_path, trajectory)
+    paths = write_obj_sequence(tmp_path, Animation(name="small", trajectory=trajectory, fps=10.0, colliders=()))
     assert [p.name for p in paths] == ["frame_0000.obj", "frame_0001.obj"]
     v, vt, vn, faces = read_obj(paths[1])
     np.testing.assert_allclose(v, trajectory.x[1], atol=1e-6)

@@ -37,6 +37,20 @@ def _parser() -> argparse.ArgumentParser:
     check.add_argument("scene", nargs="?", default=None, help="a scene file or built-in name")
     check.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
 
+    export = commands.add_parser("export", help="write a finished run in other formats")
+    export.add_argument("run_dir", type=Path, help="the folder of a finished run (holding trajectory.npz)")
+    export.add_argument("--format", dest="formats", action="append", required=True, metavar="FORMAT",
+                        help="usd, usda, usdz, glb, abc, obj, pc2 or mdd (repeatable)")  # fmt: skip
+    export.add_argument("--out", type=Path, default=None, help="output folder (default: the run's folder)")
+
+    render = commands.add_parser("render", help="draw preview images or videos of a finished run")
+    render.add_argument("run_dir", type=Path, help="the folder of a finished run (holding trajectory.npz)")
+    render.add_argument("--frames", default=None, help="frames to draw, e.g. 0,30,60 or 0-120:10 (default: the last)")
+    render.add_argument("--camera", default="-55,22", metavar="AZIMUTH,ELEVATION", help="view direction [deg]")
+    render.add_argument("--format", dest="formats", action="append", default=None, metavar="FORMAT",
+                        help="png, mp4 or gif (repeatable; default png)")  # fmt: skip
+    render.add_argument("--size", default="960x540", metavar="WIDTHxHEIGHT", help="image size [px]")
+
     commands.add_parser("scenes", help="list the built-in scenes")
     schema = commands.add_parser("schema", help="print the JSON schema of scene files")
     schema.add_argument("--markdown", action="store_true", help="print the key reference (docs/scenes.md) instead")
@@ -55,6 +69,10 @@ def main(argv: list[str] | None = None) -> int:
             return _check(args)
         if args.command == "schema":
             return _schema(args)
+        if args.command == "export":
+            return _export(args)
+        if args.command == "render":
+            return _render(args)
         return _run(args)
     except SceneError as error:
         print(f"clothsim: error: {error}", file=sys.stderr)
@@ -90,6 +108,64 @@ def _check(args: argparse.Namespace) -> int:
     for warning in sim.solver.run_warnings(model, sim.frame_dt, sim.substeps):
         print(f"warning: {warning}", file=sys.stderr)
     return EXIT_OK
+
+
+def _export(args: argparse.Namespace) -> int:
+    from clothsim.io.animation import load_animation
+    from clothsim.io.writers import WRITERS
+
+    unknown = [name for name in args.formats if name not in WRITERS]
+    if unknown:
+        raise SceneError(f"--format {unknown[0]}: unknown format; choose from {', '.join(WRITERS)}")
+    animation = load_animation(args.run_dir)
+    for name in args.formats:
+        for path in WRITERS[name](args.out or args.run_dir, animation):
+            print(path)
+    return EXIT_OK
+
+
+def _render(args: argparse.Namespace) -> int:
+    from clothsim.io.animation import load_animation
+    from clothsim.render.preview import PREVIEW_FORMATS, write_previews
+
+    formats = args.formats or ["png"]
+    unknown = [name for name in formats if name not in PREVIEW_FORMATS]
+    if unknown:
+        raise SceneError(f"--format {unknown[0]}: unknown format; choose from {', '.join(PREVIEW_FORMATS)}")
+    size = _numbers(args.size, "x", "--size", int, 2)
+    azimuth, elevation = _numbers(args.camera, ",", "--camera", float, 2)
+    animation = load_animation(args.run_dir)
+    frames = _frame_list(args.frames, animation.trajectory.frame_count) if args.frames else None
+    for path in write_previews(args.run_dir, animation, formats, size=tuple(size), frames=frames,
+                               azimuth=azimuth, elevation=elevation):  # fmt: skip
+        print(path)
+    return EXIT_OK
+
+
+def _numbers(text: str, separator: str, flag: str, kind: type, count: int) -> list:
+    try:
+        values = [kind(part) for part in text.split(separator)]
+    except ValueError:
+        values = []
+    if len(values) != count or (kind is int and min(values) < 16):
+        raise SceneError(f"{flag} {text}: expected {count} numbers separated by {separator!r}")
+    return values
+
+
+def _frame_list(text: str, last: int) -> list[int]:
+    """Parse '0,30,60' or '0-120:10' into frame numbers in 0..last."""
+    frames = []
+    for part in text.split(","):
+        span, _, step = part.partition(":")
+        first, _, end = span.partition("-")
+        try:
+            start, stop, stride = int(first), int(end or first), int(step or 1)
+        except ValueError:
+            raise SceneError(f"--frames {text}: expected numbers like 0,30,60 or 0-120:10") from None
+        if not 0 <= start <= stop <= last or stride < 1:
+            raise SceneError(f"--frames {text}: frames must lie in 0..{last}")
+        frames.extend(range(start, stop + 1, stride))
+    return frames
 
 
 def _schema(args: argparse.Namespace) -> int:

@@ -15,6 +15,7 @@ from numba import njit, prange
 from clothsim.core.linalg import quaternion_from_matrix, rotation_between, rotation_matrix_xyz
 from clothsim.core.types import FloatArray, Vec3Array
 from clothsim.geometry import sdf
+from clothsim.geometry.collider_meshes import collider_surface
 from clothsim.geometry.distance_field import DistanceField
 from clothsim.geometry.motion import (
     KEYFRAME_WIDTH,
@@ -99,6 +100,10 @@ class ColliderBase:
     def field_data(self) -> FloatArray:
         """Return the extra samples the shape reads (a distance field), flattened; empty for analytic shapes."""
         return np.zeros(0)
+
+    def surface(self) -> tuple[np.ndarray, np.ndarray]:
+        """Return a triangle mesh of the shape in its own frame: (vertices (V, 3) [m], triangles (T, 3))."""
+        return collider_surface(self.kind, self.shape_params())
 
     def signed_distance(self, x: Vec3Array, t: float = 0.0) -> tuple[FloatArray, Vec3Array]:
         """Return ``(phi (N,) [m], normal (N, 3))`` at world points ``x`` [m] at time ``t`` [s]."""
@@ -225,11 +230,15 @@ class ColliderMesh(ColliderBase):
 
     Attributes:
         field: The mesh's distance field in its own frame (vertices already scaled).
+        vertices: The mesh's vertices in its own frame, scaled [m], shape (V, 3); for display and export.
+        triangles: Its triangles, shape (T, 3).
         translate: Where the mesh frame's origin goes [m].
         rotation: Rotation of the mesh about its origin [deg, x then y then z].
     """
 
     field: DistanceField
+    vertices: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), dtype=np.int32))
     translate: Vec3 = (0.0, 0.0, 0.0)
     rotation: Vec3 = (0.0, 0.0, 0.0)
     kind: ClassVar[int] = sdf.KIND_MESH
@@ -243,6 +252,9 @@ class ColliderMesh(ColliderBase):
 
     def field_data(self):
         return f_order(self.field.values)
+
+    def surface(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.vertices, self.triangles
 
 
 def f_order(values: np.ndarray) -> FloatArray:

@@ -26,14 +26,15 @@ def _collider(section: ColliderSectionBase, where: str) -> ColliderBase:
     )
     if isinstance(section, MeshSection):
         vertices, triangles = read_mesh(section.path)
+        vertices = vertices * np.asarray(section.scale)
         try:
-            field = build_distance_field(
-                vertices * np.asarray(section.scale), triangles, resolution=section.resolution, band=section.thickness
-            )
+            field = build_distance_field(vertices, triangles, resolution=section.resolution, band=section.thickness)
         except ValueError as error:
             raise SceneError(f"{where}.path: {section.path}: {error}") from None
         return ColliderMesh(
-            field=field, translate=section.translate, rotation=section.rotation, thickness=section.thickness,
+            field=field,
+            vertices=vertices,
+            triangles=triangles, translate=section.translate, rotation=section.rotation, thickness=section.thickness,
             friction=section.friction, kinetic_friction=section.kinetic_friction, motion=motion,
         )  # fmt: skip
     keys = section.model_dump(exclude=_MOTION_KEYS)

@@ -206,15 +206,21 @@ class DragSection(Section):
 
 ForceSection = Annotated[WindSection | DragSection, Field(discriminator="type")]
 
-OUTPUT_FORMATS = ("npz", "obj")
+OUTPUT_FORMATS = ("npz", "obj", "usd", "usda", "usdz", "glb", "abc", "pc2", "mdd", "png", "mp4", "gif")
+OutputFormat = Literal["npz", "obj", "usd", "usda", "usdz", "glb", "abc", "pc2", "mdd", "png", "mp4", "gif"]
 
 
 class OutputSection(Section):
     fps: float = Field(60.0, gt=0, description="Frames per second of simulated time [1/s]")
     frames: int = Field(120, ge=1, description="Number of frames to simulate")
-    formats: list[Literal["npz", "obj"]] = Field(
-        ["npz"], description="What to write besides trajectory.npz and run.json: obj (one OBJ per frame)"
+    formats: list[OutputFormat] = Field(
+        ["npz"],
+        description="Written besides trajectory.npz and run.json: obj, usd (usdc), usda, usdz, glb, abc, pc2, mdd; "
+        "png (last frame), mp4, gif (previews)",
     )
+    resolution: Annotated[
+        tuple[Annotated[int, Field(ge=16)], Annotated[int, Field(ge=16)]], BeforeValidator(_as_tuple)
+    ] = Field((960, 540), description="Width and height of preview images and videos [px]")
 
 
 class Scene(Section):

@@ -1,14 +1,41 @@
-"""Output formats besides trajectory.npz, keyed by the names ``output.formats`` uses.
+"""Export formats, keyed by the names ``output.formats`` and ``clothsim export --format`` use.
 
-A writer is ``write(out_dir, trajectory) -> list[Path]`` and writes every file atomically.
+A writer is ``write(out_dir, animation) -> list[Path]``: it writes every file atomically and returns
+their paths. Formats whose library is an optional extra import it inside the writer and name the
+extra when it is missing.
 """
 
 from collections.abc import Callable
 from pathlib import Path
 
+from clothsim.io.alembic import write_alembic
+from clothsim.io.animation import Animation
+from clothsim.io.gltf import write_glb
 from clothsim.io.obj import write_obj_sequence
-from clothsim.io.trajectory import Trajectory
+from clothsim.io.pointcache import write_mdd, write_pc2
+from clothsim.io.usd import write_usd
 
-Writer = Callable[[Path, Trajectory], list[Path]]
+Writer = Callable[[Path, Animation], list[Path]]
 
-WRITERS: dict[str, Writer] = {"obj": write_obj_sequence}
+WRITERS: dict[str, Writer] = {
+    "obj": write_obj_sequence,
+    "usd": lambda out, animation: write_usd(out, animation, suffix=".usdc"),
+    "usda": lambda out, animation: write_usd(out, animation, suffix=".usda"),
+    "usdz": lambda out, animation: write_usd(out, animation, suffix=".usdz"),
+    "glb": write_glb,
+    "abc": write_alembic,
+    "pc2": write_pc2,
+    "mdd": write_mdd,
+}
+
+
+def require(module: str, extra: str):
+    """Import an optional dependency, or fail with the extra that installs it."""
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        from clothsim.core.errors import SceneError
+
+        raise SceneError(f"{module} is not installed: pip install 'clothsim[{extra}]'") from None

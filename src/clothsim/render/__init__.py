@@ -1,0 +1,1 @@
+"""Preview images and videos of finished runs; draws, never simulates."""
