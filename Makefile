@@ -2,8 +2,9 @@
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
+EGL    := libegl1 libegl-mesa0 libgl1-mesa-dri
 
-.PHONY: run test bench clean
+.PHONY: run test bench images system validator clean
 
 $(BIN)/clothsim: pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -11,14 +12,28 @@ $(BIN)/clothsim: pyproject.toml
 	$(BIN)/pip install --quiet -e '.[test]'
 	touch $@
 
-run: $(BIN)/clothsim
+# Headless OpenGL for the previews: Mesa's EGL, installed where we may (root on Debian); without it
+# previews fall back to matplotlib.
+system:
+	@if ! ldconfig -p 2>/dev/null | grep -q libEGL_mesa && [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+		apt-get install -y -qq $(EGL) >/dev/null || echo "could not install $(EGL): previews will use matplotlib"; fi
+
+# The Khronos glTF validator (npm) that the export tests run on every .glb.
+validator:
+	@if command -v npm >/dev/null && [ ! -d tests/js/node_modules/gltf-validator ]; then \
+		npm ci --prefix tests/js --silent --no-audit --no-fund || echo "could not install gltf-validator"; fi
+
+run: $(BIN)/clothsim system
 	$(BIN)/clothsim run
 
-test: $(BIN)/clothsim
+test: $(BIN)/clothsim system validator
 	$(BIN)/python -m pytest
 
 bench: $(BIN)/clothsim
 	$(BIN)/python benchmarks/step.py
+
+images: $(BIN)/clothsim system
+	$(BIN)/python scripts/render_readme_images.py
 
 clean:
 	rm -rf out .pytest_cache

@@ -49,7 +49,8 @@ def check_sphere(model, frames):
 def check_table(model, frames):
     x = frames[-1].x
     center, corners, mids = grid_points(model, x)
-    assert center[2] == pytest.approx(0.75 + THICKNESS, abs=0.005)  # flat on the top
+    top = model.colliders[0]
+    assert center[2] == pytest.approx(0.75 + top.thickness, abs=0.005)  # flat on the top
     assert x[:, 2].min() < 0.5  # hanging over the edges
     assert corners[:, 2].mean() < mids[:, 2].mean() - 0.03  # the corners fall lower, in folds
     on_top = (np.abs(x[:, 0]) < 0.45) & (np.abs(x[:, 1]) < 0.45)

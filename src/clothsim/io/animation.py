@@ -51,8 +51,13 @@ class Animation:
     def is_static(self) -> list[bool]:
         """Per collider: True when it never moves during the run."""
         t = self.trajectory
-        return [bool(np.ptp(t.colliders_x[:, c.index], axis=0).max(initial=0.0) == 0.0
-                     and np.ptp(t.colliders_q[:, c.index], axis=0).max(initial=0.0) == 0.0) for c in self.colliders]  # fmt: skip
+        return [
+            bool(
+                np.ptp(t.colliders_x[:, c.index], axis=0).max(initial=0.0) == 0.0
+                and np.ptp(t.colliders_q[:, c.index], axis=0).max(initial=0.0) == 0.0
+            )
+            for c in self.colliders
+        ]
 
     def collider_world(self, shape: ColliderShape, frame: int) -> np.ndarray:
         """Return the collider's vertices in the world at ``frame`` [m], shape (V, 3)."""

@@ -76,10 +76,18 @@ def write_glb(out_dir: str | Path, animation: Animation) -> list[Path]:
          "NORMAL": binary.add((normals[k] - normals[0]).astype(np.float32), "VEC3", target=ARRAY_BUFFER)}
         for k in range(1, len(x))
     ]  # fmt: skip
-    primitive = pygltflib.Primitive(attributes=pygltflib.Attributes(**base), indices=indices,
-                                    targets=targets or None, material=0)  # fmt: skip
-    gltf.materials.append(pygltflib.Material(name="cloth", doubleSided=True, pbrMetallicRoughness=pygltflib.PbrMetallicRoughness(
-        baseColorFactor=[0.85, 0.3, 0.25, 1.0], metallicFactor=0.0, roughnessFactor=0.9)))  # fmt: skip
+    primitive = pygltflib.Primitive(
+        attributes=pygltflib.Attributes(**base), indices=indices, targets=targets or None, material=0
+    )
+    gltf.materials.append(
+        pygltflib.Material(
+            name="cloth",
+            doubleSided=True,
+            pbrMetallicRoughness=pygltflib.PbrMetallicRoughness(
+                baseColorFactor=[0.85, 0.3, 0.25, 1.0], metallicFactor=0.0, roughnessFactor=0.9
+            ),
+        )
+    )
     gltf.meshes.append(pygltflib.Mesh(name="cloth", primitives=[primitive], weights=[0.0] * len(targets) or None))
     gltf.nodes.append(pygltflib.Node(name="cloth", mesh=0))
     gltf.scenes[0].nodes.append(0)
@@ -102,9 +110,20 @@ def write_glb(out_dir: str | Path, animation: Animation) -> list[Path]:
             NORMAL=binary.add(_shape_normals(vertices, shape.triangles), "VEC3", target=ARRAY_BUFFER),
         )
         mesh_index = len(gltf.meshes)
-        gltf.meshes.append(pygltflib.Mesh(name=shape.name, primitives=[pygltflib.Primitive(
-            attributes=attributes, material=1,
-            indices=binary.add(shape.triangles.astype(np.uint32).ravel(), "SCALAR", target=ELEMENT_ARRAY_BUFFER))]))  # fmt: skip
+        gltf.meshes.append(
+            pygltflib.Mesh(
+                name=shape.name,
+                primitives=[
+                    pygltflib.Primitive(
+                        attributes=attributes,
+                        material=1,
+                        indices=binary.add(
+                            shape.triangles.astype(np.uint32).ravel(), "SCALAR", target=ELEMENT_ARRAY_BUFFER
+                        ),
+                    )
+                ],
+            )
+        )
         center = trajectory.colliders_x[:, shape.index] @ AXES_Y_UP.T
         rotation = np.array([_y_up_quaternion(q) for q in trajectory.colliders_q[:, shape.index]], dtype=np.float32)
         node = len(gltf.nodes)
@@ -119,8 +138,11 @@ def write_glb(out_dir: str | Path, animation: Animation) -> list[Path]:
                 samplers.append(
                     pygltflib.AnimationSampler(input=times, output=binary.add(values, kind), interpolation="LINEAR")
                 )
-                channels.append(pygltflib.AnimationChannel(
-                    sampler=len(samplers) - 1, target=pygltflib.AnimationChannelTarget(node=node, path=path)))  # fmt: skip
+                channels.append(
+                    pygltflib.AnimationChannel(
+                        sampler=len(samplers) - 1, target=pygltflib.AnimationChannelTarget(node=node, path=path)
+                    )
+                )
     if channels:
         gltf.animations.append(pygltflib.Animation(name=animation.name, channels=channels, samplers=samplers))
 

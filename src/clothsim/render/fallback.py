@@ -33,7 +33,9 @@ class FallbackRenderer:
         for shape in self.animation.colliders:
             if not shape.name.startswith("plane"):
                 vertices = self.animation.collider_world(shape, frame)
-                axes.add_collection3d(Poly3DCollection(vertices[shape.triangles], facecolors=COLLIDER, linewidths=0, alpha=0.6))
+                axes.add_collection3d(
+                    Poly3DCollection(vertices[shape.triangles], facecolors=COLLIDER, linewidths=0, alpha=0.6)
+                )
         center, radius = 0.5 * (self.low + self.high), 0.5 * np.max(self.high - self.low)
         for setter, c in zip((axes.set_xlim, axes.set_ylim, axes.set_zlim), center):
             setter(c - radius, c + radius)

@@ -159,7 +159,9 @@ class Renderer:
 
         radius = 0.5 * float(np.linalg.norm(high - low)) + 0.1
         light_eye = center - LIGHT * 3 * radius
-        self.light_projection = orthographic(radius * 1.2, 0.01, 6 * radius) @ look_at(light_eye, center, np.array([0.0, 1.0, 0.0]))
+        self.light_projection = orthographic(radius * 1.2, 0.01, 6 * radius) @ look_at(
+            light_eye, center, np.array([0.0, 1.0, 0.0])
+        )
         self.shadow_texture = ctx.depth_texture((2048, 2048))
         self.shadow_texture.compare_func = "<="
         self.shadow_texture.repeat_x = self.shadow_texture.repeat_y = False

@@ -74,6 +74,8 @@ def write_previews(out_dir: str | Path, animation: Animation, formats: list[str]
         small = [image[::2, ::2] for image in sequence[::step]]
         path = out / "preview.gif"
         with atomic_write(path, "wb") as stream:
-            stream.write(iio.imwrite("<bytes>", np.stack(small), extension=".gif", duration=1000 * step / animation.fps, loop=0))
+            stream.write(
+                iio.imwrite("<bytes>", np.stack(small), extension=".gif", duration=1000 * step / animation.fps, loop=0)
+            )
         written.append(path)
     return written
