@@ -107,3 +107,23 @@ def test_render_command(tmp_path, capsys):
                           (["--format", "avi"], "--format avi: unknown format")):  # fmt: skip
         assert main(["render", str(tmp_path), *argv]) == 2
         assert message in capsys.readouterr().err
+
+
+def test_path_traced_still(tmp_path):
+    from clothsim.render.pathtrace import render_pathtraced
+
+    animation = still_scene()
+    image = render_pathtraced(animation, 1, size=(160, 120), samples=16, elevation=60.0)
+    assert image.shape == (120, 160, 3) and image.std() > 10
+    red = (image[:, :, 0].astype(int) - image[:, :, 2]) > 40
+    assert 0.02 < red.mean() < 0.8  # the cloth's front, seen from above
+
+
+def test_render_high_quality_command(tmp_path, capsys):
+    from clothsim.cli.main import main
+    from clothsim.io.scene import load_scene
+    from clothsim.run import run_scene
+
+    run_scene(load_scene("sphere", ["output.frames=2", "cloth.resolution=[6, 6]", "output.formats=[]"]), tmp_path)
+    assert main(["render", str(tmp_path), "--quality", "high", "--size", "64x48", "--samples", "4"]) == 0
+    assert (tmp_path / "preview_high.png").is_file()

@@ -50,6 +50,9 @@ def _parser() -> argparse.ArgumentParser:
     render.add_argument("--format", dest="formats", action="append", default=None, metavar="FORMAT",
                         help="png, mp4 or gif (repeatable; default png)")  # fmt: skip
     render.add_argument("--size", default="960x540", metavar="WIDTHxHEIGHT", help="image size [px]")
+    render.add_argument("--quality", choices=("preview", "high"), default="preview",
+                        help="high: path-traced PNG stills with Mitsuba 3 (extra 'pathtrace')")  # fmt: skip
+    render.add_argument("--samples", type=int, default=128, help="samples per pixel of --quality high")
 
     commands.add_parser("scenes", help="list the built-in scenes")
     schema = commands.add_parser("schema", help="print the JSON schema of scene files")
@@ -136,6 +139,13 @@ def _render(args: argparse.Namespace) -> int:
     azimuth, elevation = _numbers(args.camera, ",", "--camera", float, 2)
     animation = load_animation(args.run_dir)
     frames = _frame_list(args.frames, animation.trajectory.frame_count) if args.frames else None
+    if args.quality == "high":
+        from clothsim.render.preview import write_pathtraced
+
+        for path in write_pathtraced(args.run_dir, animation, frames, size=tuple(size), azimuth=azimuth,
+                                     elevation=elevation, samples=args.samples):  # fmt: skip
+            print(path)
+        return EXIT_OK
     for path in write_previews(args.run_dir, animation, formats, size=tuple(size), frames=frames,
                                azimuth=azimuth, elevation=elevation):  # fmt: skip
         print(path)

@@ -103,7 +103,7 @@ def _model_matrix(center: np.ndarray, quaternion: np.ndarray) -> np.ndarray:
     return matrix
 
 
-def _floor_height(animation: Animation) -> float:
+def floor_height(animation: Animation) -> float:
     """The floor: a horizontal plane collider's height, else just below everything."""
     t = animation.trajectory
     for shape in animation.colliders:
@@ -112,6 +112,17 @@ def _floor_height(animation: Animation) -> float:
             if normal[2] > 0.999:
                 return float(t.colliders_x[0, shape.index, 2])
     return float(t.x[..., 2].min()) - 0.01
+
+
+def floor_quad(animation: Animation) -> np.ndarray:
+    """The four corners [m] of a floor square at ``floor_height``, wide enough to catch every shadow."""
+    points = scene_points(animation)
+    low, high = points.min(axis=0), points.max(axis=0)
+    center, half = 0.5 * (low + high), 2.25 * max(float(np.linalg.norm(high - low)), 0.5)
+    z = floor_height(animation)
+    return np.array(
+        [[center[0] + dx * half, center[1] + dy * half, z] for dx, dy in ((-1, -1), (1, -1), (1, 1), (-1, 1))]
+    )
 
 
 def scene_points(animation: Animation) -> np.ndarray:
@@ -136,23 +147,17 @@ class Renderer:
         self.depth_program = ctx.program(vertex_shader=VERTEX, fragment_shader=DEPTH_FRAGMENT)
         points = scene_points(animation)
         self.camera = camera or frame_points(points, aspect=size[0] / size[1])
-        floor = _floor_height(animation)
+        floor = floor_height(animation)
         low, high = points.min(axis=0), points.max(axis=0)
         center = 0.5 * (low + high)
         extent = 0.75 * max(float(np.linalg.norm(high - low)), 0.5)
-        self.floor = self._mesh(
-            np.array([[center[0] - 3 * extent, center[1] - 3 * extent, floor],
-                      [center[0] + 3 * extent, center[1] - 3 * extent, floor],
-                      [center[0] + 3 * extent, center[1] + 3 * extent, floor],
-                      [center[0] - 3 * extent, center[1] + 3 * extent, floor]]),
-            np.array([[0, 1, 2], [0, 2, 3]]),
-        )  # fmt: skip
+        self.floor = self._mesh(floor_quad(animation), np.array([[0, 1, 2], [0, 2, 3]]))
         self.cloth_triangles = animation.trajectory.triangles
         self.cloth = self._mesh(animation.trajectory.x[0], self.cloth_triangles, dynamic=True)
         self.colliders = [
             (shape, self._mesh(shape.vertices, shape.triangles))
             for shape in animation.colliders
-            if not shape.name.startswith("plane") or not np.isclose(_floor_height(animation), floor)
+            if not shape.name.startswith("plane") or not np.isclose(floor_height(animation), floor)
         ]
         # light: orthographic, looking along LIGHT at the scene's bounding sphere
         from clothsim.render.camera import look_at

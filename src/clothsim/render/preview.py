@@ -79,3 +79,21 @@ def write_previews(out_dir: str | Path, animation: Animation, formats: list[str]
             )
         written.append(path)
     return written
+
+
+def write_pathtraced(out_dir: str | Path, animation: Animation, frames: list[int] | None, *,
+                     size: tuple[int, int] = (960, 540), azimuth: float = -55.0, elevation: float = 22.0,
+                     samples: int = 128) -> list[Path]:  # fmt: skip
+    """Write path-traced ``preview_high.png`` (the last frame) or ``preview_high_KKKK.png`` per frame."""
+    import imageio.v3 as iio
+
+    from clothsim.render.pathtrace import render_pathtraced
+
+    written = []
+    for frame in frames if frames is not None else [animation.trajectory.frame_count]:
+        image = render_pathtraced(animation, frame, size=size, azimuth=azimuth, elevation=elevation, samples=samples)
+        path = Path(out_dir) / ("preview_high.png" if frames is None else f"preview_high_{frame:04d}.png")
+        with atomic_write(path, "wb") as stream:
+            stream.write(iio.imwrite("<bytes>", image, extension=".png"))
+        written.append(path)
+    return written
