@@ -59,6 +59,7 @@ class RunResult:
     wall_seconds: float
     steps_per_second: float
     warnings: list[str] = field(default_factory=list)
+    resumed_from: int = 0
 
 
 def build_simulation(scene: Scene) -> Simulation:
@@ -193,9 +194,9 @@ def run_scene(
     steps = (recording.frame - first) * sim.substeps
     result = RunResult(
         out_dir=out, frames=recording.frame, steps=steps, wall_seconds=wall,
-        steps_per_second=steps / wall if wall > 0 else 0.0, warnings=warnings,
+        steps_per_second=steps / wall if wall > 0 else 0.0, warnings=warnings, resumed_from=first,
     )  # fmt: skip
-    write_json(out / "run.json", _report(scene, sim, result, status, compile_seconds, failure, first))
+    write_json(out / "run.json", _report(scene, sim, result, status, compile_seconds, failure))
     if failure is not None:
         raise failure
     return result
@@ -354,7 +355,6 @@ def _report(
     status: str,
     compile_seconds: float,
     failure: BaseException | None,
-    resumed_from: int,
 ) -> dict:
     """Return run.json's content."""
     model = sim.model
@@ -370,7 +370,7 @@ def _report(
         "collider_count": len(model.colliders),
         "frames": result.frames,
         "frames_requested": sim.frame_count,
-        "resumed_from_frame": resumed_from,
+        "resumed_from_frame": result.resumed_from,
         "substeps": sim.substeps,
         "steps": result.steps,
         "dt": sim.frame_dt / sim.substeps,

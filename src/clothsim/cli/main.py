@@ -86,6 +86,9 @@ def main(argv: list[str] | None = None) -> int:
     except Interrupted as error:
         print(f"clothsim: {error}", file=sys.stderr)
         return 128 + error.signal_number
+    except KeyboardInterrupt:  # outside the frame loop, e.g. while writing previews: files are atomic
+        print("clothsim: interrupted; every file written so far is complete", file=sys.stderr)
+        return 130
 
 
 def _scenes() -> int:
@@ -205,6 +208,7 @@ def _run(args: argparse.Namespace) -> int:
         resume=args.resume,
         force=args.force,
     )
-    print(f"{scene.name}: {result.frames} frames, {result.steps} steps in {result.wall_seconds:.2f} s "
+    resumed = f" (resumed after frame {result.resumed_from})" if result.resumed_from else ""
+    print(f"{scene.name}: {result.frames} frames{resumed}, {result.steps} steps in {result.wall_seconds:.2f} s "
           f"({result.steps_per_second:,.0f} steps/s) -> {result.out_dir}")  # fmt: skip
     return EXIT_OK
