@@ -88,7 +88,7 @@ def test_a_signal_stops_after_a_frame_and_the_run_resumes(tmp_path, number):
 def test_memory_estimate_refuses_unless_forced(tmp_path, monkeypatch):
     monkeypatch.setattr("clothsim.run._available_memory", lambda: 10_000_000)
     big = load_scene("sphere", ["output.frames=1000"])
-    with pytest.raises(SceneError, match=r"needs about 25.\d MB .*but 10 MB are available.* pass --force"):
+    with pytest.raises(SceneError, match=r"needs about 2\d.\d MB .*but 10 MB are available.* pass --force"):
         run_scene(big, tmp_path)
     assert not (tmp_path / "trajectory.npz").exists()
     small = load_scene("sphere", ["output.frames=2", "cloth.resolution=[4, 4]", "output.formats=[]"])
@@ -97,6 +97,24 @@ def test_memory_estimate_refuses_unless_forced(tmp_path, monkeypatch):
     assert run_scene(load_scene("sphere", no_preview), tmp_path).frames == 1000
     assert run_scene(big.model_copy(update={"output": big.output.model_copy(update={"frames": 3})}), tmp_path,
                      force=True).frames == 3  # fmt: skip
+
+
+def test_a_huge_grid_is_refused_before_anything_is_allocated(capsys):
+    from clothsim.cli.main import main
+
+    assert main(["check", "--set", "cloth.resolution=[100000, 100000]"]) == 2
+    err = capsys.readouterr().err
+    assert "needs about" in err and "GB" in err and "10000000000 particles" in err
+
+
+def test_an_output_folder_that_cannot_be_made_is_one_line(tmp_path, capsys):
+    from clothsim.cli.main import main
+
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    assert main(["run", "--quiet", "--out", str(blocker / "run"), "--set", "output.frames=1"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and str(blocker) in err
 
 
 def test_diagnosis_names_the_worst_particle():

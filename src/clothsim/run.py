@@ -137,9 +137,9 @@ def run_scene(
         Interrupted: A signal stopped the run.
     """
     out = Path(out_dir)
+    check_memory(scene, force=force)
     sim = build_simulation(scene)
     model, solver = sim.model, sim.solver
-    _check_memory(sim, force=force)
     warnings = solver.run_warnings(model, sim.frame_dt, sim.substeps)
     for warning in warnings:
         log(f"warning: {warning}")
@@ -265,20 +265,28 @@ class _Recording:
         self.frame, self.state = saved.frame, saved.state
 
 
-def _check_memory(sim: Simulation, *, force: bool) -> None:
-    """Refuse a run whose recorded frames would not fit in the memory available (unless forced)."""
-    model = sim.model
-    frames = sim.frame_count + 1
+SPRINGS_PER_PARTICLE = {4: 2, 8: 4, 24: 12}
+
+
+def check_memory(scene: Scene, *, force: bool = False) -> None:
+    """Refuse, before anything is allocated, a run that would not fit in the free memory (unless forced).
+
+    The estimate counts the recorded frames (float32 positions, and their copy while writing), the
+    model (particle and spring arrays, both CSR directions) and the solver's two state buffers.
+    """
+    nx, ny = scene.cloth.resolution
+    particles, frames = nx * ny, scene.output.frames + 1
+    springs = particles * SPRINGS_PER_PARTICLE[scene.cloth.neighbourhood]
     needed = (
-        frames * model.particle_count * 3 * 4 * 2  # positions in float32, and their copy while writing
-        + frames * len(model.colliders) * 7 * 8
-        + model.particle_count * 3 * 8 * 8  # states and buffers
-        + model.spring_count * 8 * 6  # springs, both CSR directions
+        frames * particles * 3 * 4 * 2
+        + frames * len(scene.colliders) * 7 * 8
+        + particles * (3 * 8 * 10 + 2 * 8 + 2 * 4 * 3)
+        + springs * (8 * 3 + 4 * 2 + 4 * 4)
     )
     available = _available_memory()
     if available is not None and needed > available and not force:
         raise SceneError(
-            f"this run needs about {_size(needed)} of memory ({model.particle_count} particles x {frames} frames) "
+            f"this run needs about {_size(needed)} of memory ({particles} particles x {frames} frames) "
             f"but {_size(available)} are available: lower output.frames or cloth.resolution, or pass --force"
         )
 

@@ -86,6 +86,9 @@ def main(argv: list[str] | None = None) -> int:
     except Interrupted as error:
         print(f"clothsim: {error}", file=sys.stderr)
         return 128 + error.signal_number
+    except OSError as error:  # an output folder that cannot be made or written
+        print(f"clothsim: error: {error.filename or ''}: {error.strerror or error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     except KeyboardInterrupt:  # outside the frame loop, e.g. while writing previews: files are atomic
         print("clothsim: interrupted; every file written so far is complete", file=sys.stderr)
         return 130
@@ -104,9 +107,10 @@ def _scenes() -> int:
 
 def _check(args: argparse.Namespace) -> int:
     from clothsim.io.scene import load_scene
-    from clothsim.run import build_simulation
+    from clothsim.run import build_simulation, check_memory
 
     scene = load_scene(args.scene, args.overrides)
+    check_memory(scene)
     sim = build_simulation(scene)
     model = sim.model
     print(f"{scene.name}: ok ({model.particle_count} particles, {model.spring_count} springs, "
