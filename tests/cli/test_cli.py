@@ -81,7 +81,7 @@ def test_console_script_broken_scene_file(tmp_path):
         [sys.executable, "-m", "clothsim", "run", str(broken)], capture_output=True, text=True, cwd=tmp_path
     )
     assert done.returncode == 2
-    assert done.stderr.strip() == f"clothsim: error: {broken}: cloth.size[1]: -1.0 input should be greater than 0 [m]"
+    assert done.stderr.strip() == f"clothsim: error: {broken}: cloth.size[1]: -1.0 must be > 0 [m]"
 
 
 def test_schema_is_json_and_the_reference_is_current(capsys):

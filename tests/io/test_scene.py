@@ -63,16 +63,18 @@ def test_overrides_parse_toml_values_and_index_lists():
 @pytest.mark.parametrize(
     "overrides, expected",
     [
-        (["material.density=-0.2"], "material.density: -0.2 input should be greater than 0 [kg/m^2]"),
+        (["material.density=-0.2"], "material.density: -0.2 must be > 0 [kg/m^2]"),
         (["cloth.resolutoin=[3, 3]"], "cloth.resolutoin: unknown key; did you mean 'resolution'?"),
-        (["colliders[0].radius=-1"], "colliders[0].radius: -1 input should be greater than 0 [m]"),
+        (["colliders[0].radius=-1"], "colliders[0].radius: -1 must be > 0 [m]"),
         (["colliders[1].nromal=[0, 0, 1]"], "colliders[1].nromal: unknown key; did you mean 'normal'?"),
         (["solver.name=rk4"], "solver.name: 'rk4' must be one of relaxation, symplectic_euler"),
         (["cloth.neighbourhood=12"], "cloth.neighbourhood: 12 input should be 4, 8 or 24"),
-        (["gravity=[0, 0, nan]"], "gravity[2]: nan input should be a finite number"),
+        (["gravity=[0, 0, nan]"], "gravity[2]: nan must be a finite number"),
         (["colliders[5].radius=1"], "colliders[5] does not exist (colliders has 2 entries)"),
         (["solver.substeps"], "expected key=value"),
         (["colliders[1].normal=[0, 0, 0]"], "colliders[1].normal: [0, 0, 0] must be nonzero"),
+        (["cloth.size=[1]"], "cloth.size: needs 2 values"),
+        (["gravity=[1, 2, 3, 4]"], "gravity: [1, 2, 3, 4] must have 3 items [m/s^2]"),
     ],
 )
 def test_bad_values_name_the_key_the_value_and_the_unit(overrides, expected):
@@ -137,14 +139,14 @@ coefficient = 0.01
         ('[[colliders]]\ntype = "mesh"\npath = "missing.obj"\n', "missing.obj' no such mesh file"),
         (
             '[[colliders]]\ntype = "box"\nsize = [1, 0, 1]\n',
-            "colliders[0].size[1]: 0 input should be greater than 0 [m]",
+            "colliders[0].size[1]: 0 must be > 0 [m]",
         ),
         ('[[colliders]]\ntype = "torus"\nkeyframes = [{ t = 1.0 }, { t = 0.5 }]\n', "times must increase"),
         ('[[colliders]]\ntype = "sphere"\nvelocity = [1, 0, 0]\nkeyframes = [{ t = 1.0 }]\n', "not both"),
         ('[[forces]]\ntype = "wind"\nvelocity = [1, 0, 0]\nmodel = "magic"\n', "forces[0].model: 'magic'"),
         (
             '[[forces]]\ntype = "drag"\ncoefficient = -1\n',
-            "forces[0].coefficient: -1 input should be greater than or equal to 0 [N s/m]",
+            "forces[0].coefficient: -1 must be >= 0 [N s/m]",
         ),
         (
             '[[forces]]\ntype = "wind"\nvelocty = [1, 0, 0]\n',
@@ -185,11 +187,11 @@ def test_defective_meshes_name_the_triangle(tmp_path, obj, expected):
 @pytest.mark.parametrize(
     "override, expected",
     [
-        ("material.density=true", "material.density: True input should be a valid number"),
-        ("material.density='0.2'", "material.density: '0.2' input should be a valid number"),
-        ("solver.substeps=2.0", "solver.substeps: 2.0 input should be a valid integer"),
+        ("material.density=true", "material.density: True must be a number"),
+        ("material.density='0.2'", "material.density: '0.2' must be a number"),
+        ("solver.substeps=2.0", "solver.substeps: 2.0 must be an integer"),
         ("cloth.neighbourhood=8.0", "cloth.neighbourhood: 8.0 input should be 4, 8 or 24"),
-        ("cloth.resolution=[4, 4.5]", "cloth.resolution[1]: 4.5 input should be a valid integer"),
+        ("cloth.resolution=[4, 4.5]", "cloth.resolution[1]: 4.5 must be an integer"),
     ],
 )
 def test_nothing_is_coerced(override, expected):

@@ -3,6 +3,7 @@
 import difflib
 import re
 import tomllib
+import typing
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -137,12 +138,55 @@ def _describe(problem: dict[str, Any]) -> str:
         close = difflib.get_close_matches(str(loc[-1]), known, n=1)
         hint = f"; did you mean {close[0]!r}?" if close else f"; valid keys: {', '.join(known)}"
         return f"{path}: unknown key{hint}"
+    if kind == "missing" and isinstance(loc[-1], int) and field is not None:
+        return f"{_format_loc(loc[:-1])}: needs {_length(field.annotation)} values"
     if kind == "missing":
         return f"{path}: required key is missing"
-    message = problem["msg"].removeprefix("Value error, ")
-    message = message[0].lower() + message[1:]
     unit = _UNIT.search(field.description or "") if field else None
-    return f"{path}: {problem['input']!r} {message}" + (f" {unit.group(1)}" if unit else "")
+    value = list(problem["input"]) if isinstance(problem["input"], tuple) else problem["input"]  # as written
+    return f"{path}: {value!r} {_expected(problem)}" + (f" {unit.group(1)}" if unit else "")
+
+
+_EXPECTED = {
+    "greater_than": "must be > {gt}",
+    "greater_than_equal": "must be >= {ge}",
+    "less_than": "must be < {lt}",
+    "less_than_equal": "must be <= {le}",
+    "finite_number": "must be a finite number",
+    "float_type": "must be a number",
+    "int_type": "must be an integer",
+    "string_type": "must be a string",
+    "bool_type": "must be true or false",
+    "list_type": "must be a list",
+    "tuple_type": "must be a list",
+    "too_short": "must have {min_length} items",
+    "too_long": "must have {max_length} items",
+    "model_type": "must be a table",
+    "model_attributes_type": "must be a table",
+}
+
+
+def _expected(problem: dict[str, Any]) -> str:
+    """Say what a key must be, e.g. 'must be > 0', in the words of the scene file."""
+    template = _EXPECTED.get(problem["type"])
+    if template is not None:
+        try:
+            context = {
+                key: f"{value:g}" if isinstance(value, float) else value
+                for key, value in problem.get("ctx", {}).items()
+            }
+            return template.format(**context)
+        except KeyError:
+            pass
+    message = problem["msg"].removeprefix("Value error, ")
+    return message[0].lower() + message[1:]
+
+
+def _length(annotation: Any) -> int:
+    """The number of items of a fixed-length (possibly annotated) tuple type."""
+    while typing.get_origin(annotation) is typing.Annotated:
+        annotation = typing.get_args(annotation)[0]
+    return len(typing.get_args(annotation))
 
 
 def _walk(loc: tuple) -> tuple[list[str | int], type[BaseModel] | None, Any]:
