@@ -21,17 +21,18 @@ from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import lumped_vertex_area
 from clothsim.geometry.pins import select_pinned
 from clothsim.geometry.stencil import SpringClass, grid_springs
-from clothsim.io.animation import Animation, shapes_of
 from clothsim.io.atomic import write_json
 from clothsim.io.checkpoint import read_checkpoint, scene_digest, write_checkpoint
+from clothsim.io.images import write_gif, write_mp4, write_png
 from clothsim.io.scene import scene_to_toml
 from clothsim.io.scene_objects import colliders_from_scene, forces_from_scene
 from clothsim.io.schema import Scene
-from clothsim.io.trajectory import Trajectory, read_trajectory, write_trajectory
+from clothsim.io.trajectory import read_trajectory, write_trajectory
 from clothsim.io.writers import WRITERS
-from clothsim.render.preview import write_previews
+from clothsim.render.preview import render_frames
 from clothsim.sim.diagnostics import diagnose
 from clothsim.sim.model import Model, build_model
+from clothsim.sim.recording import Animation, Trajectory, shapes_of
 from clothsim.sim.simulate import simulate
 from clothsim.sim.state import State, initial_state
 from clothsim.solvers import Solver, make_solver
@@ -203,6 +204,62 @@ def run_scene(
 
 
 CHECKPOINT = "checkpoint.npz"
+PREVIEW_FORMATS = ("png", "mp4", "gif")
+
+
+def write_previews(
+    out_dir: str | Path,
+    animation: Animation,
+    formats: list[str],
+    *,
+    size: tuple[int, int] = (960, 540),
+    frames: list[int] | None = None,
+    azimuth: float = -55.0,
+    elevation: float = 22.0,
+) -> list[Path]:
+    """Write ``preview.png`` (the last frame, or ``preview_KKKK.png`` for each of ``frames``),
+    ``preview.mp4`` and ``preview.gif`` (every frame), as ``formats`` asks."""
+    out = Path(out_dir)
+    wanted = [name for name in PREVIEW_FORMATS if name in formats]
+    if not wanted:
+        return []
+    count = animation.trajectory.frame_count
+    video = "mp4" in wanted or "gif" in wanted
+    stills = frames if frames is not None else [count]
+    drawn = list(range(count + 1)) if video else stills
+    images = dict(zip(drawn, render_frames(animation, drawn, size=size, azimuth=azimuth, elevation=elevation)))
+    written = []
+    if "png" in wanted:
+        for frame in stills:
+            name = "preview.png" if frames is None else f"preview_{frame:04d}.png"
+            written.append(write_png(out / name, images[frame]))
+    sequence = [images[frame] for frame in range(count + 1)] if video else []
+    if "mp4" in wanted:
+        written.append(write_mp4(out / "preview.mp4", sequence, animation.fps))
+    if "gif" in wanted:
+        written.append(write_gif(out / "preview.gif", sequence, animation.fps))
+    return written
+
+
+def write_pathtraced(
+    out_dir: str | Path,
+    animation: Animation,
+    frames: list[int] | None,
+    *,
+    size: tuple[int, int] = (960, 540),
+    azimuth: float = -55.0,
+    elevation: float = 22.0,
+    samples: int = 128,
+) -> list[Path]:
+    """Write path-traced ``preview_high.png`` (the last frame) or ``preview_high_KKKK.png`` per frame."""
+    from clothsim.render.pathtrace import render_pathtraced
+
+    written = []
+    for frame in frames if frames is not None else [animation.trajectory.frame_count]:
+        image = render_pathtraced(animation, frame, size=size, azimuth=azimuth, elevation=elevation, samples=samples)
+        name = "preview_high.png" if frames is None else f"preview_high_{frame:04d}.png"
+        written.append(write_png(Path(out_dir) / name, image))
+    return written
 
 
 class _Recording:

@@ -3,10 +3,10 @@ import pytest
 
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import vertex_normals
-from clothsim.io.animation import Animation
 from clothsim.io.atomic import atomic_write
 from clothsim.io.obj import write_obj_sequence
-from clothsim.io.trajectory import Trajectory, read_trajectory, write_trajectory
+from clothsim.io.trajectory import read_trajectory, write_trajectory
+from clothsim.sim.recording import Animation, Trajectory
 
 
 def small_trajectory():

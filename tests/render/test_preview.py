@@ -6,10 +6,10 @@ import pytest
 
 from clothsim.geometry.colliders import ColliderPlane, ColliderSphere
 from clothsim.geometry.grid import build_grid
-from clothsim.io.animation import Animation, shapes_of
-from clothsim.io.trajectory import Trajectory
 from clothsim.render import gl
-from clothsim.render.preview import render_frames, write_previews
+from clothsim.render.preview import render_frames
+from clothsim.run import write_previews
+from clothsim.sim.recording import Animation, Trajectory, shapes_of
 
 SIZE = (320, 240)
 

@@ -136,7 +136,7 @@ def _export(args: argparse.Namespace) -> int:
 
 def _render(args: argparse.Namespace) -> int:
     from clothsim.io.animation import load_animation
-    from clothsim.render.preview import PREVIEW_FORMATS, write_previews
+    from clothsim.run import PREVIEW_FORMATS, write_pathtraced, write_previews
 
     formats = args.formats or ["png"]
     unknown = [name for name in formats if name not in PREVIEW_FORMATS]
@@ -147,8 +147,6 @@ def _render(args: argparse.Namespace) -> int:
     animation = load_animation(args.run_dir)
     frames = _frame_list(args.frames, animation.trajectory.frame_count) if args.frames else None
     if args.quality == "high":
-        from clothsim.render.preview import write_pathtraced
-
         for path in write_pathtraced(args.run_dir, animation, frames, size=tuple(size), azimuth=azimuth,
                                      elevation=elevation, samples=args.samples):  # fmt: skip
             print(path)

@@ -7,12 +7,13 @@ from pathlib import Path
 
 import numpy as np
 
-from clothsim.io.animation import AXES_Y_UP, Animation
+from clothsim.io.animation import AXES_Y_UP
+from clothsim.sim.recording import Animation
 
 
 def write_alembic(out_dir: str | Path, animation: Animation) -> list[Path]:
     """Write ``<name>.abc``."""
-    from clothsim.io.writers import require
+    from clothsim.core.optional import require
 
     alembic = require("alembic3d", "alembic")
     imath = _imath(alembic)

@@ -1,81 +1,16 @@
-"""A finished run as exporters and previews see it: the cloth's frames and the colliders' shapes and poses."""
+"""Reading a finished run back from its folder, and the axis change of Y-up formats."""
 
 import tomllib
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from clothsim.core.errors import SceneError
-from clothsim.geometry.colliders import ColliderBase
-from clothsim.io.trajectory import Trajectory, read_trajectory
+from clothsim.io.trajectory import read_trajectory
+from clothsim.sim.recording import Animation, shapes_of
 
 AXES_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
 """Z-up world to Y-up formats: (x, y, z) -> (x, z, -y), a proper rotation."""
-
-
-@dataclass(frozen=True)
-class ColliderShape:
-    """One collider's surface in its own frame; its pose per frame is in the trajectory.
-
-    Attributes:
-        name: A name unique in the run, e.g. ``sphere_0``.
-        vertices: Surface vertices in the collider's frame [m], shape (V, 3).
-        triangles: Counter-clockwise seen from outside, shape (T, 3), int32.
-        index: Column of ``colliders_x`` and ``colliders_q`` in the trajectory.
-    """
-
-    name: str
-    vertices: np.ndarray
-    triangles: np.ndarray
-    index: int
-
-
-@dataclass(frozen=True)
-class Animation:
-    """Everything an exporter or a preview needs.
-
-    Attributes:
-        name: The scene's name.
-        trajectory: The cloth's frames and the colliders' poses.
-        fps: Frames per second [1/s].
-        colliders: The colliders' surfaces, scene order.
-    """
-
-    name: str
-    trajectory: Trajectory
-    fps: float
-    colliders: tuple[ColliderShape, ...]
-
-    @property
-    def is_static(self) -> list[bool]:
-        """Per collider: True when it never moves during the run."""
-        t = self.trajectory
-        return [
-            bool(
-                np.ptp(t.colliders_x[:, c.index], axis=0).max(initial=0.0) == 0.0
-                and np.ptp(t.colliders_q[:, c.index], axis=0).max(initial=0.0) == 0.0
-            )
-            for c in self.colliders
-        ]
-
-    def collider_world(self, shape: ColliderShape, frame: int) -> np.ndarray:
-        """Return the collider's vertices in the world at ``frame`` [m], shape (V, 3)."""
-        from scipy.spatial.transform import Rotation
-
-        w, x, y, z = self.trajectory.colliders_q[frame, shape.index]
-        rotation = Rotation.from_quat([x, y, z, w]).as_matrix()
-        return shape.vertices @ rotation.T + self.trajectory.colliders_x[frame, shape.index]
-
-
-def shapes_of(colliders: tuple[ColliderBase, ...], kinds: list[str]) -> tuple[ColliderShape, ...]:
-    """Return the surfaces of a scene's colliders, named ``<type>_<k>``."""
-    shapes = []
-    for k, (collider, kind) in enumerate(zip(colliders, kinds)):
-        vertices, triangles = collider.surface()
-        shapes.append(ColliderShape(name=f"{kind}_{k}", vertices=np.asarray(vertices, float),
-                                    triangles=np.asarray(triangles, np.int32), index=k))  # fmt: skip
-    return tuple(shapes)
 
 
 def load_animation(run_dir: str | Path) -> Animation:

@@ -7,8 +7,9 @@ from pathlib import Path
 import numpy as np
 
 from clothsim.geometry.mesh import vertex_normals
-from clothsim.io.animation import AXES_Y_UP, Animation
+from clothsim.io.animation import AXES_Y_UP
 from clothsim.io.atomic import atomic_write
+from clothsim.sim.recording import Animation
 
 FLOAT, UINT = 5126, 5125  # component types
 ARRAY_BUFFER, ELEMENT_ARRAY_BUFFER = 34962, 34963
@@ -51,7 +52,7 @@ def _y_up_quaternion(q: np.ndarray) -> list[float]:
 
 def write_glb(out_dir: str | Path, animation: Animation) -> list[Path]:
     """Write ``<name>.glb`` with pygltflib."""
-    from clothsim.io.writers import require
+    from clothsim.core.optional import require
 
     pygltflib = require("pygltflib", "export")
     trajectory = animation.trajectory

@@ -5,8 +5,8 @@ from pathlib import Path
 import numpy as np
 
 from clothsim.geometry.mesh import vertex_normals
-from clothsim.io.animation import Animation
 from clothsim.io.atomic import atomic_write
+from clothsim.sim.recording import Animation
 
 
 def write_obj(path: Path, x: np.ndarray, triangles: np.ndarray, uv: np.ndarray, *, comment: str = "") -> Path:

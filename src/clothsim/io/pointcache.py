@@ -10,9 +10,9 @@ from pathlib import Path
 
 import numpy as np
 
-from clothsim.io.animation import Animation
 from clothsim.io.atomic import atomic_write
 from clothsim.io.obj import write_obj
+from clothsim.sim.recording import Animation
 
 PC2_MAGIC = b"POINTCACHE2\0"
 

@@ -1,42 +1,12 @@
 """trajectory.npz: the positions of every frame, the format tests, metrics and other tools read."""
 
 import zipfile
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from clothsim.io.atomic import atomic_write
-
-
-@dataclass(frozen=True)
-class Trajectory:
-    """A finished (or partial) run.
-
-    Attributes:
-        x: Positions [m] of the initial state and after each frame, shape (frames + 1, N, 3), float32.
-        t: Time of each state [s], shape (frames + 1,).
-        triangles: Vertex indices, shape (T, 3), int32.
-        x_rest: Rest positions [m], shape (N, 3).
-        uv: Texture coordinates, shape (N, 2).
-        scene: The fully resolved scene as TOML text.
-        colliders_x: Each collider's centre [m] at each state, shape (frames + 1, C, 3).
-        colliders_q: Each collider's orientation as a unit quaternion (w, x, y, z), shape (frames + 1, C, 4).
-    """
-
-    x: np.ndarray
-    t: np.ndarray
-    triangles: np.ndarray
-    x_rest: np.ndarray
-    uv: np.ndarray
-    scene: str
-    colliders_x: np.ndarray
-    colliders_q: np.ndarray
-
-    @property
-    def frame_count(self) -> int:
-        """Frames simulated: one less than the number of states."""
-        return len(self.x) - 1
+from clothsim.sim.recording import Trajectory
 
 
 def write_trajectory(path: str | Path, trajectory: Trajectory) -> Path:

@@ -7,12 +7,12 @@ from pathlib import Path
 import numpy as np
 
 from clothsim.geometry.mesh import vertex_normals
-from clothsim.io.animation import Animation
+from clothsim.sim.recording import Animation
 
 
 def write_usd(out_dir: str | Path, animation: Animation, *, suffix: str = ".usdc") -> list[Path]:
     """Write ``<name><suffix>`` (.usdc binary, .usda text or .usdz package) with usd-core."""
-    from clothsim.io.writers import require
+    from clothsim.core.optional import require
 
     require("pxr", "export")
     from pxr import Gf, Sdf, Usd, UsdGeom, Vt

@@ -9,11 +9,11 @@ from collections.abc import Callable
 from pathlib import Path
 
 from clothsim.io.alembic import write_alembic
-from clothsim.io.animation import Animation
 from clothsim.io.gltf import write_glb
 from clothsim.io.obj import write_obj_sequence
 from clothsim.io.pointcache import write_mdd, write_pc2
 from clothsim.io.usd import write_usd
+from clothsim.sim.recording import Animation
 
 Writer = Callable[[Path, Animation], list[Path]]
 
@@ -27,15 +27,3 @@ WRITERS: dict[str, Writer] = {
     "pc2": write_pc2,
     "mdd": write_mdd,
 }
-
-
-def require(module: str, extra: str):
-    """Import an optional dependency, or fail with the extra that installs it."""
-    import importlib
-
-    try:
-        return importlib.import_module(module)
-    except ImportError:
-        from clothsim.core.errors import SceneError
-
-        raise SceneError(f"{module} is not installed: pip install 'clothsim[{extra}]'") from None

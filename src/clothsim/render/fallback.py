@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from clothsim.io.animation import Animation
 from clothsim.render.gl import BACK, COLLIDER, FRONT, scene_points
+from clothsim.sim.recording import Animation
 
 
 class FallbackRenderer:

@@ -8,8 +8,8 @@ filtered with 5 x 5 percentage-closer taps); 4x multisampling smooths the edges.
 import numpy as np
 
 from clothsim.geometry.mesh import vertex_normals
-from clothsim.io.animation import Animation
 from clothsim.render.camera import Camera, frame_points, orthographic
+from clothsim.sim.recording import Animation
 
 FRONT = (0.80, 0.24, 0.20)
 BACK = (0.93, 0.84, 0.62)

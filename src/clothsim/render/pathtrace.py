@@ -13,9 +13,9 @@ import re
 import numpy as np
 
 from clothsim.geometry.mesh import vertex_normals
-from clothsim.io.animation import Animation
 from clothsim.render.camera import frame_points
 from clothsim.render.gl import BACK, COLLIDER, FLOOR, FRONT, LIGHT, floor_quad, scene_points
+from clothsim.sim.recording import Animation
 
 LLVM_MINIMUM = 19  # Dr.Jit aborted on LLVM 14 and 15 here
 
@@ -30,7 +30,7 @@ def _recent_llvm() -> bool:
 
 
 def _mitsuba():
-    from clothsim.io.writers import require
+    from clothsim.core.optional import require
 
     mi = require("mitsuba", "pathtrace")
     mi.set_variant("llvm_ad_rgb" if _recent_llvm() else "scalar_rgb")
