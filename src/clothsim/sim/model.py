@@ -30,6 +30,9 @@ class Model:
             ``neighbour_offset[p]:neighbour_offset[p + 1]``, shape (particle_count + 1,), int32.
         neighbour: The particle at the other end of each CSR entry, shape (2 spring_count,), int32.
         neighbour_spring: The spring of each CSR entry, shape (2 spring_count,), int32.
+        neighbour_rest_length: ``rest_length`` in CSR order [m], shape (2 spring_count,): kernels read
+            it in sequence instead of through ``neighbour_spring``.
+        neighbour_stiffness: ``stiffness`` in CSR order [N/m], shape (2 spring_count,).
         vertex_triangle_offset: CSR row starts of each particle's incident triangles, shape (particle_count + 1,).
         vertex_triangle: The incident triangles, shape (3 triangle_count,), int32.
         gravity: Gravitational acceleration [m/s^2], shape (3,).
@@ -62,6 +65,8 @@ class Model:
     neighbour_offset: IndexArray
     neighbour: IndexArray
     neighbour_spring: IndexArray
+    neighbour_rest_length: FloatArray
+    neighbour_stiffness: FloatArray
     vertex_triangle_offset: IndexArray
     vertex_triangle: IndexArray
     gravity: FloatArray
@@ -169,6 +174,8 @@ def build_model(
         neighbour_offset=frozen(offset, np.int32),
         neighbour=frozen(neighbour, np.int32),
         neighbour_spring=frozen(neighbour_spring, np.int32),
+        neighbour_rest_length=frozen(springs.rest_length[neighbour_spring], np.float64),
+        neighbour_stiffness=frozen(stiffness_all[neighbour_spring], np.float64),
         vertex_triangle_offset=frozen(triangle_offset, np.int32),
         vertex_triangle=frozen(triangle_of_vertex, np.int32),
         gravity=frozen(gravity_vec, np.float64),

@@ -5,7 +5,7 @@ from numba import njit
 
 
 @njit(cache=True, inline="always")
-def spring_force(p, x, neighbour_offset, neighbour, neighbour_spring, rest_length, stiffness):
+def spring_force(p, x, neighbour_offset, neighbour, neighbour_rest_length, neighbour_stiffness):
     """Return the spring force on particle p [N]: ``sum_q k (L - L0) d / L`` with ``d = x_q - x_p``.
 
     Hooke springs along each spring's current direction; a spring of zero current length pulls nowhere.
@@ -15,13 +15,12 @@ def spring_force(p, x, neighbour_offset, neighbour, neighbour_spring, rest_lengt
     fz = 0.0
     for entry in range(neighbour_offset[p], neighbour_offset[p + 1]):
         q = neighbour[entry]
-        spring = neighbour_spring[entry]
         dx = x[q, 0] - x[p, 0]
         dy = x[q, 1] - x[p, 1]
         dz = x[q, 2] - x[p, 2]
         length = np.sqrt(dx * dx + dy * dy + dz * dz)
         if length > 0.0:
-            scale = stiffness[spring] * (length - rest_length[spring]) / length
+            scale = neighbour_stiffness[entry] * (length - neighbour_rest_length[entry]) / length
             fx += scale * dx
             fy += scale * dy
             fz += scale * dz

@@ -45,7 +45,7 @@ class SolverRelaxation:
         update_collider_poses(model, state_out)
         relaxation_kernel(
             state_in.x, state_out.x, state_out.v, model.inv_mass, model.gravity,
-            model.neighbour_offset, model.neighbour, model.neighbour_spring, model.rest_length,
+            model.neighbour_offset, model.neighbour, model.neighbour_rest_length,
             model.collider_kind, model.collider_params, model.collider_data, state_out.collider_pose,
             model.collider_thickness, self.gravity_step, self.small_amount,
         )  # fmt: skip
@@ -68,7 +68,7 @@ class SolverRelaxation:
 @njit(cache=True, parallel=True)
 def relaxation_kernel(
     x_in, x_out, v_out, inv_mass, gravity,
-    neighbour_offset, neighbour, neighbour_spring, rest_length,
+    neighbour_offset, neighbour, neighbour_rest_length,
     collider_kind, collider_params, collider_data, collider_pose, collider_thickness,
     gravity_step, small_amount,
 ):  # fmt: skip
@@ -89,7 +89,7 @@ def relaxation_kernel(
         # spring relaxation
         for entry in range(neighbour_offset[p], neighbour_offset[p + 1]):
             q = neighbour[entry]
-            rest = rest_length[neighbour_spring[entry]]
+            rest = neighbour_rest_length[entry]
             dx = x_in[q, 0] - x_in[p, 0]
             dy = x_in[q, 1] - x_in[p, 1]
             dz = x_in[q, 2] - x_in[p, 2]

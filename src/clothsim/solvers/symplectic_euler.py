@@ -43,7 +43,7 @@ class SolverSymplecticEuler:
         update_collider_poses(model, state_out)
         symplectic_euler_kernel(
             state_in.x, state_in.v, state_out.x, state_out.v, model.inv_mass, model.gravity,
-            model.neighbour_offset, model.neighbour, model.neighbour_spring, model.rest_length, model.stiffness,
+            model.neighbour_offset, model.neighbour, model.neighbour_rest_length, model.neighbour_stiffness,
             model.triangles, model.vertex_triangle_offset, model.vertex_triangle,
             model.force_kind, model.force_params, model.force_gusts,
             model.collider_kind, model.collider_params, model.collider_data,
@@ -75,7 +75,7 @@ class SolverSymplecticEuler:
 @njit(cache=True, parallel=True)
 def symplectic_euler_kernel(
     x_in, v_in, x_out, v_out, inv_mass, gravity,
-    neighbour_offset, neighbour, neighbour_spring, rest_length, stiffness,
+    neighbour_offset, neighbour, neighbour_rest_length, neighbour_stiffness,
     triangles, vertex_triangle_offset, vertex_triangle, force_kind, force_params, force_gusts,
     collider_kind, collider_params, collider_data, pose_in, pose_out, collider_thickness, collider_friction,
     damping, t, dt,
@@ -91,7 +91,7 @@ def symplectic_euler_kernel(
             v_out[p, 2] = 0.0
             continue
         # spring and external forces
-        fx, fy, fz = spring_force(p, x_in, neighbour_offset, neighbour, neighbour_spring, rest_length, stiffness)
+        fx, fy, fz = spring_force(p, x_in, neighbour_offset, neighbour, neighbour_rest_length, neighbour_stiffness)
         if force_kind.shape[0]:
             ex, ey, ez = external_force(
                 p,
