@@ -1,6 +1,8 @@
 """Preview images: not blank, the cloth where it projects with its front and back colours, colliders
 visible, a shadow on the floor; videos readable; a fallback without OpenGL."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -127,3 +129,17 @@ def test_render_high_quality_command(tmp_path, capsys):
     run_scene(load_scene("sphere", ["output.frames=2", "cloth.resolution=[6, 6]", "output.formats=[]"]), tmp_path)
     assert main(["render", str(tmp_path), "--quality", "high", "--size", "64x48", "--samples", "4"]) == 0
     assert (tmp_path / "preview_high.png").is_file()
+
+
+def test_a_tilted_plane_is_drawn_and_a_horizontal_one_is_the_floor():
+    animation = still_scene()
+    plane = animation.colliders[1]
+    assert gl.is_floor(animation, plane)
+    turned = np.array(animation.trajectory.colliders_q)
+    turned[:, 1] = (np.cos(np.pi / 8), np.sin(np.pi / 8), 0.0, 0.0)  # 45 degrees about x
+    leaning = Animation(name="lean", fps=10.0, colliders=animation.colliders,
+                        trajectory=dataclasses.replace(animation.trajectory, colliders_q=turned))  # fmt: skip
+    assert not gl.is_floor(leaning, plane)
+    renderer = gl.Renderer(leaning, SIZE)
+    assert [shape.name for shape, _ in renderer.colliders] == ["sphere_0", "plane_1"]
+    renderer.release()

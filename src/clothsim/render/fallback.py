@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from clothsim.render.gl import BACK, COLLIDER, FRONT, scene_points
+from clothsim.render.gl import BACK, COLLIDER, FRONT, is_floor, scene_points
 from clothsim.sim.recording import Animation
 
 
@@ -31,7 +31,7 @@ class FallbackRenderer:
         colors = np.where((normals @ eye > 0)[:, None], FRONT, BACK)
         axes.add_collection3d(Poly3DCollection(triangles, facecolors=colors, linewidths=0))
         for shape in self.animation.colliders:
-            if not shape.name.startswith("plane"):
+            if not is_floor(self.animation, shape):
                 vertices = self.animation.collider_world(shape, frame)
                 axes.add_collection3d(
                     Poly3DCollection(vertices[shape.triangles], facecolors=COLLIDER, linewidths=0, alpha=0.6)

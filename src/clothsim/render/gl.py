@@ -103,14 +103,21 @@ def _model_matrix(center: np.ndarray, quaternion: np.ndarray) -> np.ndarray:
     return matrix
 
 
+def is_floor(animation: Animation, shape) -> bool:
+    """True for a horizontal plane collider: pictures show it as the floor square, not as its own mesh."""
+    if not shape.name.startswith("plane"):
+        return False
+    t = animation.trajectory
+    normal = _model_matrix(t.colliders_x[0, shape.index], t.colliders_q[0, shape.index])[:3, 2]
+    return bool(normal[2] > 0.999)
+
+
 def floor_height(animation: Animation) -> float:
     """The floor: a horizontal plane collider's height, else just below everything."""
     t = animation.trajectory
     for shape in animation.colliders:
-        if shape.name.startswith("plane"):
-            normal = _model_matrix(t.colliders_x[0, shape.index], t.colliders_q[0, shape.index])[:3, 2]
-            if normal[2] > 0.999:
-                return float(t.colliders_x[0, shape.index, 2])
+        if is_floor(animation, shape):
+            return float(t.colliders_x[0, shape.index, 2])
     return float(t.x[..., 2].min()) - 0.01
 
 
@@ -147,7 +154,6 @@ class Renderer:
         self.depth_program = ctx.program(vertex_shader=VERTEX, fragment_shader=DEPTH_FRAGMENT)
         points = scene_points(animation)
         self.camera = camera or frame_points(points, aspect=size[0] / size[1])
-        floor = floor_height(animation)
         low, high = points.min(axis=0), points.max(axis=0)
         center = 0.5 * (low + high)
         extent = 0.75 * max(float(np.linalg.norm(high - low)), 0.5)
@@ -157,7 +163,7 @@ class Renderer:
         self.colliders = [
             (shape, self._mesh(shape.vertices, shape.triangles))
             for shape in animation.colliders
-            if not shape.name.startswith("plane") or not np.isclose(floor_height(animation), floor)
+            if not is_floor(animation, shape)
         ]
         # light: orthographic, looking along LIGHT at the scene's bounding sphere
         from clothsim.render.camera import look_at

@@ -14,7 +14,7 @@ import numpy as np
 
 from clothsim.geometry.mesh import vertex_normals
 from clothsim.render.camera import frame_points
-from clothsim.render.gl import BACK, COLLIDER, FLOOR, FRONT, LIGHT, floor_quad, scene_points
+from clothsim.render.gl import BACK, COLLIDER, FLOOR, FRONT, LIGHT, floor_quad, is_floor, scene_points
 from clothsim.sim.recording import Animation
 
 LLVM_MINIMUM = 19  # Dr.Jit aborted on LLVM 14 and 15 here
@@ -82,7 +82,7 @@ def render_pathtraced(animation: Animation, frame: int, *, size: tuple[int, int]
     floor = floor_quad(animation)
     scene["floor"] = _mesh(mi, "floor", floor, np.array([[0, 1, 2], [0, 2, 3]]), _diffuse(FLOOR))
     for shape in animation.colliders:
-        if not shape.name.startswith("plane"):
+        if not is_floor(animation, shape):
             world = animation.collider_world(shape, frame)
             scene[shape.name] = _mesh(mi, shape.name, world, shape.triangles, _diffuse(COLLIDER))
     image = mi.render(mi.load_dict(scene), spp=samples)
