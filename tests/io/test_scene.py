@@ -196,3 +196,18 @@ def test_defective_meshes_name_the_triangle(tmp_path, obj, expected):
 )
 def test_nothing_is_coerced(override, expected):
     assert expected in error_of("sphere", [override])
+
+
+@pytest.mark.parametrize("suffix", [".stl", ".ply", ".obj"])
+def test_mesh_colliders_from_stl_ply_and_obj(tmp_path, suffix):
+    import trimesh
+
+    from clothsim.run import build_simulation
+
+    trimesh.creation.box(extents=(0.4, 0.4, 0.2)).export(tmp_path / f"block{suffix}")
+    scene = load_scene(
+        write(tmp_path, f'[[colliders]]\ntype = "mesh"\npath = "block{suffix}"\ntranslate = [0, 0, 0.5]\n')
+    )
+    (block,) = build_simulation(scene).model.colliders
+    phi, _ = block.signed_distance([[0.0, 0.0, 0.5], [0.0, 0.0, 0.61]])  # inside; 1 cm above the top
+    assert phi[0] < 0.0 and phi[1] == pytest.approx(0.01, abs=0.5 * block.field.spacing)
