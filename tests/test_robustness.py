@@ -123,7 +123,9 @@ def test_diagnosis_names_the_worst_particle():
     assert diagnose(model, state) is None
     state.v[5] = (0.0, 2000.0, 0.0)
     assert "particle 5 moves at 2e+03 m/s" in diagnose(model, state)
-    state.v[5] = 0.0
+    state.v[:] = (0.0, 0.0, 150.0)  # every particle a little below the speed limit, together far too fast
+    assert "kinetic energy is 1.12e+04 J/kg" in diagnose(model, state)
+    state.v[:] = 0.0
     state.x[7] += (50.0, 0.0, 0.0)
     assert "stretched" in diagnose(model, state) and "particle" in diagnose(model, state)
     state.x[3, 1] = np.inf

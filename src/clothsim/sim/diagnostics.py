@@ -1,4 +1,4 @@
-"""Divergence checks run after every frame: non-finite values, runaway speed, runaway stretch."""
+"""Divergence checks run after every frame: non-finite values, runaway kinetic energy and speed, runaway stretch."""
 
 import numpy as np
 
@@ -7,6 +7,9 @@ from clothsim.sim.state import State
 
 RUNAWAY_SPEED = 1000.0
 """Speed [m/s] beyond which a cloth particle can only be the product of an unstable step."""
+
+RUNAWAY_KINETIC_ENERGY = 5000.0
+"""Kinetic energy per kilogram of cloth [J/kg] (an RMS speed of 100 m/s) beyond which the whole cloth runs away."""
 
 RUNAWAY_STRAIN = 10.0
 """Spring strain (L - L0) / L0 beyond which the network has blown apart."""
@@ -17,10 +20,18 @@ def diagnose(model: Model, state: State) -> str | None:
     finite = np.isfinite(state.x).all(axis=1) & np.isfinite(state.v).all(axis=1)
     if not finite.all():
         return f"particle {int(np.flatnonzero(~finite)[0])} has a non-finite position or velocity"
-    speed = np.sqrt(np.einsum("ij,ij->i", state.v, state.v))
-    if speed.size and speed.max() > RUNAWAY_SPEED:
-        worst = int(np.argmax(speed))
-        return f"particle {worst} moves at {speed[worst]:.3g} m/s (> {RUNAWAY_SPEED:g} m/s)"
+    speed_squared = np.einsum("ij,ij->i", state.v, state.v)
+    if speed_squared.size and speed_squared.max() > RUNAWAY_SPEED**2:
+        worst = int(np.argmax(speed_squared))
+        return f"particle {worst} moves at {np.sqrt(speed_squared[worst]):.3g} m/s (> {RUNAWAY_SPEED:g} m/s)"
+    free = model.inv_mass > 0.0
+    if free.any():
+        specific_energy = 0.5 * float(np.sum(model.mass[free] * speed_squared[free]) / np.sum(model.mass[free]))
+        if specific_energy > RUNAWAY_KINETIC_ENERGY:
+            return (
+                f"the cloth's kinetic energy is {specific_energy:.3g} J/kg (> {RUNAWAY_KINETIC_ENERGY:g} J/kg); "
+                f"particle {int(np.argmax(speed_squared))} is the fastest"
+            )
     if model.spring_count:
         d = state.x[model.springs[:, 1]] - state.x[model.springs[:, 0]]
         strain = np.sqrt(np.einsum("ij,ij->i", d, d)) / model.rest_length - 1.0
