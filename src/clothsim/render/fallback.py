@@ -2,12 +2,14 @@
 
 import numpy as np
 
+from clothsim.core.optional import require
 from clothsim.render.gl import BACK, COLLIDER, FRONT, is_floor, scene_points
 from clothsim.sim.recording import Animation
 
 
 class FallbackRenderer:
     def __init__(self, animation: Animation, size: tuple[int, int], *, azimuth: float, elevation: float) -> None:
+        require("matplotlib", "render")
         self.animation, self.size, self.azimuth, self.elevation = animation, size, azimuth, elevation
         points = scene_points(animation)
         self.low, self.high = points.min(axis=0), points.max(axis=0)
