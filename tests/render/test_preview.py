@@ -16,6 +16,17 @@ from clothsim.sim.recording import Animation, Trajectory, shapes_of
 SIZE = (320, 240)
 
 
+def _opengl() -> bool:
+    try:
+        gl.create_context().release()
+        return True
+    except Exception:
+        return False
+
+
+needs_opengl = pytest.mark.skipif(not _opengl(), reason="no OpenGL 3.3 context (make system installs Mesa's EGL)")
+
+
 def still_scene(*, flip: bool = False) -> Animation:
     """A 1 m cloth lying flat at z = 0.5 (front up, or down when flipped), a sphere beside it, a floor."""
     mesh = build_grid((10, 10), (1.0, 1.0), center=(0.0, 0.0, 0.5))
@@ -36,6 +47,7 @@ def pixel_of(renderer, point):
 
 
 @pytest.mark.parametrize("flip, expected", [(False, gl.FRONT), (True, gl.BACK)])
+@needs_opengl
 def test_cloth_shows_its_front_or_back_colour_where_it_projects(flip, expected):
     animation = still_scene(flip=flip)
     renderer = gl.Renderer(animation, SIZE, gl.frame_points(gl.scene_points(animation), elevation=60.0, aspect=4 / 3))
@@ -54,6 +66,7 @@ def test_cloth_shows_its_front_or_back_colour_where_it_projects(flip, expected):
     renderer.release()
 
 
+@needs_opengl
 def test_floor_shadow_under_the_cloth():
     animation = still_scene()
     renderer = gl.Renderer(animation, SIZE, gl.frame_points(gl.scene_points(animation), elevation=35.0, aspect=4 / 3))
@@ -131,6 +144,7 @@ def test_render_high_quality_command(tmp_path, capsys):
     assert (tmp_path / "preview_high.png").is_file()
 
 
+@needs_opengl
 def test_a_tilted_plane_is_drawn_and_a_horizontal_one_is_the_floor():
     animation = still_scene()
     plane = animation.colliders[1]
