@@ -176,7 +176,7 @@ def run_scene(
                     message = f"interrupted after frame {frame}; continue with --resume"
                     status, failure = "interrupted", Interrupted(message, stop.signal_number)
                     break
-        except KeyboardInterrupt:  # a signal during the first frame, or no handler in this thread
+        except KeyboardInterrupt:  # a second Ctrl-C, or no handler outside the main thread
             message = f"interrupted after frame {recording.frame}; continue with --resume"
             status, failure = "interrupted", Interrupted(message, signal.SIGINT)
         finally:
