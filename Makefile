@@ -29,8 +29,9 @@ run: $(BIN)/clothsim system
 test: $(BIN)/clothsim system validator
 	$(BIN)/python -m pytest
 
-bench: $(BIN)/clothsim
+bench: $(BIN)/clothsim system
 	$(BIN)/python benchmarks/step.py
+	$(BIN)/python benchmarks/outputs.py
 
 images: $(BIN)/clothsim system
 	$(BIN)/python scripts/render_readme_images.py

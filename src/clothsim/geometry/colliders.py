@@ -67,10 +67,6 @@ class Motion:
         if self.keyframes and (any(self.velocity) or any(self.angular_velocity)):
             raise ValueError("give keyframes or velocity/angular_velocity, not both")
 
-    @property
-    def is_static(self) -> bool:
-        return not (self.keyframes or any(self.velocity) or any(self.angular_velocity))
-
 
 @dataclass(frozen=True, kw_only=True)
 class ColliderBase:
@@ -114,6 +110,11 @@ class ColliderBase:
         phi, normal = np.empty(len(points)), np.empty_like(points)
         signed_distance_kernel(self.kind, packed.params[0], packed.data, pose, points, phi, normal)
         return phi, normal
+
+
+def _axial_pose(center: Vec3, axis: Vec3) -> tuple[FloatArray, FloatArray]:
+    """The pose of a shape built about +z: its centre, and the rotation taking +z onto ``axis``."""
+    return np.asarray(center, dtype=np.float64), rotation_between(Z_AXIS, axis)
 
 
 def _row(*values: float) -> FloatArray:
@@ -183,7 +184,7 @@ class ColliderCylinder(ColliderBase):
     kind: ClassVar[int] = sdf.KIND_CYLINDER
 
     def rest_pose(self):
-        return np.asarray(self.center, dtype=np.float64), rotation_between(Z_AXIS, self.axis)
+        return _axial_pose(self.center, self.axis)
 
     def shape_params(self):
         return _row(self.radius, 0.5 * self.height)
@@ -218,7 +219,7 @@ class ColliderTorus(ColliderBase):
     kind: ClassVar[int] = sdf.KIND_TORUS
 
     def rest_pose(self):
-        return np.asarray(self.center, dtype=np.float64), rotation_between(Z_AXIS, self.axis)
+        return _axial_pose(self.center, self.axis)
 
     def shape_params(self):
         return _row(self.major_radius, self.minor_radius)

@@ -206,7 +206,6 @@ class DragSection(Section):
 
 ForceSection = Annotated[WindSection | DragSection, Field(discriminator="type")]
 
-OUTPUT_FORMATS = ("npz", "obj", "usd", "usda", "usdz", "glb", "abc", "pc2", "mdd", "png", "mp4", "gif")
 OutputFormat = Literal["npz", "obj", "usd", "usda", "usdz", "glb", "abc", "pc2", "mdd", "png", "mp4", "gif"]
 
 

@@ -121,9 +121,8 @@ def floor_height(animation: Animation) -> float:
     return float(t.x[..., 2].min()) - 0.01
 
 
-def floor_quad(animation: Animation) -> np.ndarray:
-    """The four corners [m] of a floor square at ``floor_height``, wide enough to catch every shadow."""
-    points = scene_points(animation)
+def floor_quad(animation: Animation, points: np.ndarray) -> np.ndarray:
+    """The four corners [m] of a floor square at ``floor_height``, wide enough to catch the shadow of ``points``."""
     low, high = points.min(axis=0), points.max(axis=0)
     center, half = 0.5 * (low + high), 2.25 * max(float(np.linalg.norm(high - low)), 0.5)
     z = floor_height(animation)
@@ -146,18 +145,27 @@ def scene_points(animation: Animation) -> np.ndarray:
 class Renderer:
     """Draws frames of one run; reuses its context and buffers from frame to frame."""
 
-    def __init__(self, animation: Animation, size: tuple[int, int], camera: Camera | None = None) -> None:
+    def __init__(
+        self,
+        animation: Animation,
+        size: tuple[int, int],
+        camera: Camera | None = None,
+        *,
+        azimuth: float = -55.0,
+        elevation: float = 22.0,
+    ) -> None:
+        """Set up for ``size`` (width, height) [px]; without ``camera``, frame the run from azimuth, elevation [deg]."""
         self.animation, self.size = animation, size
         self.ctx = create_context()
         ctx = self.ctx
         self.program = ctx.program(vertex_shader=VERTEX, fragment_shader=FRAGMENT)
         self.depth_program = ctx.program(vertex_shader=VERTEX, fragment_shader=DEPTH_FRAGMENT)
         points = scene_points(animation)
-        self.camera = camera or frame_points(points, aspect=size[0] / size[1])
+        self.camera = camera or frame_points(points, azimuth=azimuth, elevation=elevation, aspect=size[0] / size[1])
         low, high = points.min(axis=0), points.max(axis=0)
         center = 0.5 * (low + high)
         extent = 0.75 * max(float(np.linalg.norm(high - low)), 0.5)
-        self.floor = self._mesh(floor_quad(animation), np.array([[0, 1, 2], [0, 2, 3]]))
+        self.floor = self._mesh(floor_quad(animation, points), np.array([[0, 1, 2], [0, 2, 3]]))
         self.cloth_triangles = animation.trajectory.triangles
         self.cloth = self._mesh(animation.trajectory.x[0], self.cloth_triangles, dynamic=True)
         self.colliders = [

@@ -59,7 +59,8 @@ def render_pathtraced(animation: Animation, frame: int, *, size: tuple[int, int]
     """Return a path-traced RGB image (height, width, 3) uint8 of ``frame``."""
     mi = _mitsuba()
     width, height = size
-    camera = frame_points(scene_points(animation), azimuth=azimuth, elevation=elevation, aspect=width / height)
+    points = scene_points(animation)
+    camera = frame_points(points, azimuth=azimuth, elevation=elevation, aspect=width / height)
     t = animation.trajectory
     scene = {
         "type": "scene",
@@ -79,7 +80,7 @@ def render_pathtraced(animation: Animation, frame: int, *, size: tuple[int, int]
     }
     two_sided = {"type": "twosided", "front": _diffuse(FRONT), "back": _diffuse(BACK)}
     scene["cloth"] = _mesh(mi, "cloth", t.x[frame], t.triangles, two_sided)
-    floor = floor_quad(animation)
+    floor = floor_quad(animation, points)
     scene["floor"] = _mesh(mi, "floor", floor, np.array([[0, 1, 2], [0, 2, 3]]), _diffuse(FLOOR))
     for shape in animation.colliders:
         if not is_floor(animation, shape):

@@ -5,17 +5,15 @@ from collections.abc import Iterator
 
 import numpy as np
 
-from clothsim.render.camera import frame_points
 from clothsim.sim.recording import Animation
 
 
 def _renderer(animation: Animation, size: tuple[int, int], azimuth: float, elevation: float):
     """The OpenGL renderer, or the matplotlib one (with a warning) where EGL/moderngl is missing."""
     try:
-        from clothsim.render.gl import Renderer, scene_points
+        from clothsim.render.gl import Renderer
 
-        camera = frame_points(scene_points(animation), azimuth=azimuth, elevation=elevation, aspect=size[0] / size[1])
-        return Renderer(animation, size, camera)
+        return Renderer(animation, size, azimuth=azimuth, elevation=elevation)
     except Exception as error:  # no moderngl, no EGL, no GL 3.3: fall back
         from clothsim.render.fallback import FallbackRenderer
 

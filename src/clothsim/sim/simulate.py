@@ -8,7 +8,11 @@ from clothsim.sim.state import State
 
 
 class Stepper(Protocol):
-    def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None: ...
+    """What the frame loop needs of a solver (``clothsim.solvers.base.Solver`` adds the rest)."""
+
+    def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
+        """Advance ``state_in`` by ``dt`` [s] into ``state_out``."""
+        ...
 
 
 def simulate(

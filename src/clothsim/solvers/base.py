@@ -18,16 +18,12 @@ Rules for writing a new solver:
 from typing import ClassVar, Protocol
 
 from clothsim.sim.model import Model
-from clothsim.sim.state import State
+from clothsim.sim.simulate import Stepper
 
 
-class Solver(Protocol):
+class Solver(Stepper, Protocol):
     name: ClassVar[str]
     dynamic: ClassVar[bool]
-
-    def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
-        """Advance ``state_in`` by ``dt`` [s] into ``state_out``."""
-        ...
 
     def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
         """Return one message per reason a run of ``substeps`` steps per ``frame_dt`` [s] may be unstable."""
