@@ -17,20 +17,20 @@ import scipy
 from clothsim import __version__
 from clothsim.core.errors import Interrupted, SceneError, SimulationError
 from clothsim.core.linalg import quaternion_from_matrix
-from clothsim.geometry.grid import build_grid
-from clothsim.geometry.mesh import lumped_vertex_area
+from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
 from clothsim.geometry.pins import select_pinned
-from clothsim.geometry.stencil import SpringClass, grid_springs
+from clothsim.geometry.stencil import SpringClass, Springs, grid_springs
 from clothsim.io.atomic import write_json
 from clothsim.io.checkpoint import read_checkpoint, scene_digest, write_checkpoint
 from clothsim.io.images import write_gif, write_mp4, write_png
 from clothsim.io.scene import scene_to_toml
-from clothsim.io.scene_objects import colliders_from_scene, forces_from_scene
+from clothsim.io.scene_objects import cloth_from_scene, colliders_from_scene, forces_from_scene, material_from_scene
 from clothsim.io.schema import Scene
 from clothsim.io.trajectory import read_trajectory, write_trajectory
 from clothsim.io.writers import WRITERS
 from clothsim.render.preview import render_frames
 from clothsim.sim.diagnostics import diagnose
+from clothsim.sim.material import Material, spring_stiffness
 from clothsim.sim.model import Model, build_model
 from clothsim.sim.recording import Animation, Trajectory, shapes_of
 from clothsim.sim.simulate import simulate
@@ -69,15 +69,17 @@ def build_simulation(scene: Scene) -> Simulation:
     Raises:
         SceneError: The scene is valid key by key but inconsistent (e.g. a pin selector out of range).
     """
-    cloth, material = scene.cloth, scene.material
-    mesh = build_grid(cloth.resolution, cloth.size, center=cloth.center, rotation=cloth.rotation)
-    springs = grid_springs(cloth.resolution, mesh.x, cloth.neighbourhood)
-    by_class = np.zeros(len(SpringClass))
-    by_class[SpringClass.STRUCTURAL] = material.springs.structural
-    by_class[SpringClass.SHEAR] = material.springs.shear
-    by_class[SpringClass.BEND] = material.springs.bend
+    mesh, corner_uv = cloth_from_scene(scene)
+    material = material_from_scene(scene)
+    solver = make_solver(scene.solver.name, **scene.solver.model_dump(exclude={"name", "substeps"}))
+    continuum = (scene.cloth.model or solver.default_model) == "continuum"
+    if not continuum and mesh.grid_resolution is None:
+        raise SceneError('cloth.model: the springs model needs a grid cloth; use cloth.model = "continuum"')
+    if continuum and solver.name == "relaxation":
+        raise SceneError('cloth.model: the relaxation solver moves springs only; use cloth.model = "springs"')
+    springs, stiffness = _spring_network(scene, mesh, material) if not continuum else (NO_SPRINGS, 0.0)
     try:
-        pinned = select_pinned(cloth.pin, mesh.grid_resolution, mesh.vertex_count)
+        pinned = select_pinned(scene.cloth.pin, mesh.grid_resolution, mesh.vertex_count, x_rest=mesh.x)
     except ValueError as error:
         raise SceneError(f"cloth.pin: {error}") from None
     colliders = colliders_from_scene(scene)
@@ -85,17 +87,19 @@ def build_simulation(scene: Scene) -> Simulation:
         model = build_model(
             mesh,
             springs,
-            stiffness=by_class[springs.spring_class],
+            stiffness=stiffness,
             mass=material.density * lumped_vertex_area(mesh.x, mesh.triangles),
             pinned=pinned,
             gravity=scene.gravity,
             damping=material.damping,
             colliders=colliders,
             forces=forces_from_scene(scene),
+            material=material,
+            continuum=continuum,
+            corner_uv=corner_uv,
         )
     except ValueError as error:
         raise SceneError(f"{scene.name}: {error}") from None
-    solver = make_solver(scene.solver.name, **scene.solver.model_dump(exclude={"name", "substeps"}))
     return Simulation(
         model=model,
         state=initial_state(model),
@@ -104,6 +108,26 @@ def build_simulation(scene: Scene) -> Simulation:
         substeps=scene.solver.substeps,
         frame_count=scene.output.frames,
     )
+
+
+NO_SPRINGS = Springs(pairs=np.zeros((0, 2), np.int32), rest_length=np.zeros(0), spring_class=np.zeros(0, np.int8))
+
+
+def _spring_network(scene: Scene, mesh: TriangleMesh, material: Material) -> tuple[Springs, np.ndarray]:
+    """Return the grid's springs and their constants [N/m]: ``[material.springs]``, or derived from the SI material."""
+    nx, ny = mesh.grid_resolution
+    springs = grid_springs((nx, ny), mesh.x, scene.cloth.neighbourhood)
+    constants = scene.material.springs
+    if constants is not None:
+        by_class = np.zeros(len(SpringClass))
+        by_class[SpringClass.STRUCTURAL] = constants.structural
+        by_class[SpringClass.SHEAR] = constants.shear
+        by_class[SpringClass.BEND] = constants.bend
+        return springs, by_class[springs.spring_class]
+    p, q = springs.pairs[:, 0], springs.pairs[:, 1]
+    offsets = np.stack([q % nx - p % nx, q // nx - p // nx], axis=1)
+    spacing = (scene.cloth.size[0] / (nx - 1), scene.cloth.size[1] / (ny - 1))
+    return springs, spring_stiffness(material, offsets, springs.spring_class, spacing)
 
 
 def run_scene(

@@ -10,20 +10,26 @@ _EDGES = {"left", "right", "bottom", "top"}
 _RANGE = re.compile(r"^(\d+)(?:-(\d+))?$")
 
 SELECTOR_HELP = (
-    '"edge:left|right|bottom|top", "corner:left-bottom|right-bottom|left-top|right-top", "i:A-B", "j:A-B" or "index:K"'
+    '"edge:left|right|bottom|top", "corner:left-bottom|right-bottom|left-top|right-top", "i:A-B", "j:A-B", '
+    '"index:K" or "within:R"'
 )
 
 
-def select_pinned(selectors: list[str], resolution: tuple[int, int] | None, count: int) -> IndexArray:
+def select_pinned(
+    selectors: list[str], resolution: tuple[int, int] | None, count: int, *, x_rest: np.ndarray | None = None
+) -> IndexArray:
     """Return the sorted, unique particle indices the selectors name.
 
     On a grid, ``left``/``right`` are i = 0 / nx-1 and ``bottom``/``top`` are j = 0 / ny-1.
     ``i:A-B`` and ``j:A-B`` select inclusive column or row ranges (``i:A`` one column).
+    ``within:R`` selects every particle within R [m] of the cloth's rest centroid (the clamp of a
+    drape tester), on any cloth.
 
     Args:
         selectors: Pin selector strings, e.g. ``["edge:top", "index:5"]``.
-        resolution: ``(nx, ny)`` of a grid, or None for a mesh (only ``index:K`` applies).
+        resolution: ``(nx, ny)`` of a grid, or None for a mesh (``index:K`` and ``within:R`` apply).
         count: Number of particles.
+        x_rest: Rest positions [m], shape (count, 3); needed by ``within:R``.
 
     Raises:
         ValueError: A selector is malformed or out of range; the message names it.
@@ -35,6 +41,16 @@ def select_pinned(selectors: list[str], resolution: tuple[int, int] | None, coun
             if not value.isdigit() or int(value) >= count:
                 raise ValueError(f"pin selector {selector!r}: index must be an integer in 0..{count - 1}")
             chosen.append(np.array([int(value)]))
+            continue
+        if kind == "within" and x_rest is not None:
+            try:
+                radius = float(value)
+            except ValueError:
+                radius = -1.0
+            if not radius > 0.0:
+                raise ValueError(f"pin selector {selector!r}: within needs a radius > 0 [m]")
+            distance = np.linalg.norm(x_rest - x_rest.mean(axis=0), axis=1)
+            chosen.append(np.flatnonzero(distance <= radius))
             continue
         if kind not in ("edge", "corner", "i", "j"):
             raise ValueError(f"pin selector {selector!r}: expected {SELECTOR_HELP}")

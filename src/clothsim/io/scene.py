@@ -56,6 +56,9 @@ def _resolve_paths(data: dict[str, Any], folder: Path) -> None:
     for collider in colliders if isinstance(colliders, list) else ():
         if isinstance(collider, dict) and isinstance(collider.get("path"), str):
             collider["path"] = str((folder / Path(collider["path"]).expanduser()).resolve())
+    cloth = data.get("cloth")
+    if isinstance(cloth, dict) and isinstance(cloth.get("mesh"), str):
+        cloth["mesh"] = str((folder / Path(cloth["mesh"]).expanduser()).resolve())
 
 
 def validate_scene(data: dict[str, Any], *, label: str = "scene") -> Scene:

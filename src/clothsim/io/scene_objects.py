@@ -1,14 +1,55 @@
-"""Turn validated scene sections into colliders and forces."""
+"""Turn validated scene sections into the cloth's mesh and material, colliders and forces."""
+
+import dataclasses
 
 import numpy as np
 
 from clothsim.core.errors import SceneError
+from clothsim.core.linalg import rotation_matrix_xyz
 from clothsim.geometry.colliders import COLLIDERS, ColliderBase, ColliderMesh, Keyframe, Motion
+from clothsim.geometry.disc import build_disc
 from clothsim.geometry.distance_field import build_distance_field
-from clothsim.io.mesh import read_mesh
+from clothsim.geometry.grid import build_grid
+from clothsim.geometry.mesh import TriangleMesh
+from clothsim.io.fabrics import preset
+from clothsim.io.mesh import read_cloth_mesh, read_mesh
 from clothsim.io.schema import ColliderBase as ColliderSectionBase
 from clothsim.io.schema import DragSection, MeshSection, Scene, WindSection
 from clothsim.sim.forces import Force, ForceDrag, ForceWind, Gust
+from clothsim.sim.material import Material
+
+DEFAULT_PRESET = "cotton"
+"""The fabric whose values fill the material keys a scene leaves out, when it names no preset."""
+
+_MATERIAL_KEYS = ("density", "stretch", "shear", "poisson", "bend", "damping")
+BUILDER_CENTER = (0.0, 0.0, 1.0)
+
+
+def material_from_scene(scene: Scene) -> Material:
+    """Return the scene's SI material: its preset (or ``DEFAULT_PRESET``) with the keys it gives overriding."""
+    section = scene.material
+    changes = {key: getattr(section, key) for key in _MATERIAL_KEYS if getattr(section, key) is not None}
+    try:
+        return dataclasses.replace(preset(section.preset or DEFAULT_PRESET), **changes)
+    except ValueError as error:
+        raise SceneError(f"material: {error}") from None
+
+
+def cloth_from_scene(scene: Scene) -> tuple[TriangleMesh, np.ndarray | None]:
+    """Build the cloth's rest mesh [m] and, for a mesh file with texture coordinates, its per-corner uv (T, 3, 2)."""
+    cloth = scene.cloth
+    if cloth.mesh is not None:
+        vertices, triangles, corner_uv = read_cloth_mesh(cloth.mesh)
+        center = np.zeros(3) if cloth.center is None else np.asarray(cloth.center)
+        x = (vertices * cloth.scale) @ rotation_matrix_xyz(cloth.rotation).T + center
+        uv = np.zeros((len(x), 2))
+        if corner_uv is not None:
+            uv[triangles.ravel()] = corner_uv.reshape(-1, 2)  # a seam vertex keeps one of its uvs (for exports)
+        return TriangleMesh(x=x, triangles=triangles, uv=uv), corner_uv
+    center = BUILDER_CENTER if cloth.center is None else cloth.center
+    if cloth.shape == "disc":
+        return build_disc(cloth.radius, cloth.disc_rings, center=center, rotation=cloth.rotation), None
+    return build_grid(cloth.grid_resolution, cloth.size, center=center, rotation=cloth.rotation), None
 
 _MOTION_KEYS = {"type", "velocity", "angular_velocity", "keyframes"}
 

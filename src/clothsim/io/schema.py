@@ -3,13 +3,15 @@
 Units are written at the end of each description in brackets; error messages quote them.
 """
 
+import difflib
 from pathlib import Path
 from typing import Annotated, Literal
 
 from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, field_validator, model_validator
 
 from clothsim.geometry.stencil import NEIGHBOURHOODS
-from clothsim.solvers import SOLVERS
+from clothsim.io.fabrics import preset_names
+from clothsim.solvers import DEFAULT_SOLVER, SOLVERS
 
 
 def _as_tuple(value):
@@ -27,6 +29,8 @@ def _integer(value):
 Positive = Annotated[float, Field(gt=0)]
 Vec3 = Annotated[tuple[float, float, float], BeforeValidator(_as_tuple)]
 Positive3 = Annotated[tuple[Positive, Positive, Positive], BeforeValidator(_as_tuple)]
+NonNegative = Annotated[float, Field(ge=0)]
+WarpWeft = NonNegative | Annotated[tuple[NonNegative, NonNegative], BeforeValidator(_as_tuple)]
 
 
 class Section(BaseModel):
@@ -36,21 +40,62 @@ class Section(BaseModel):
 
 
 class ClothSection(Section):
-    shape: Literal["grid"] = Field("grid", description="Cloth builder: a rectangular particle grid")
-    resolution: Annotated[
-        tuple[Annotated[int, Field(ge=2)], Annotated[int, Field(ge=2)]], BeforeValidator(_as_tuple)
-    ] = Field((32, 32), description="Particles along x (i) and y (j), each >= 2")
-    size: Annotated[tuple[Positive, Positive], BeforeValidator(_as_tuple)] = Field(
-        (1.0, 1.0), description="Side lengths along x and y [m]"
+    shape: Literal["grid", "disc"] = Field(
+        "grid", description="Cloth builder: a rectangular particle grid, or a disc with an isotropic triangulation"
     )
-    center: Vec3 = Field((0.0, 0.0, 1.0), description="Position of the grid's centre [m]")
+    mesh: str | None = Field(
+        None, description="Cloth from a mesh file (OBJ, STL, PLY; relative to the scene file) instead of a builder; "
+        "its texture u gives the warp"
+    )
+    resolution: int | Annotated[
+        tuple[Annotated[int, Field(ge=2)], Annotated[int, Field(ge=2)]], BeforeValidator(_as_tuple)
+    ] | None = Field(None, description="grid: particles along x (i) and y (j), each >= 2, default [32, 32]; "
+                     "disc: rings of particles, >= 1, default 20")  # fmt: skip
+    size: Annotated[tuple[Positive, Positive], BeforeValidator(_as_tuple)] = Field(
+        (1.0, 1.0), description="grid only: side lengths along x and y [m]"
+    )
+    radius: Positive = Field(0.15, description="disc only: radius [m]")
+    scale: Positive = Field(1.0, description="mesh only: scale of the file's vertices to metres [-]")
+    center: Vec3 | None = Field(
+        None, description="Where the builder's centre (or the mesh file's origin) goes, default [0, 0, 1] for "
+        "builders and [0, 0, 0] for a mesh [m]"
+    )
     rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about x, then y, then z [deg]")
+    model: Literal["springs", "continuum"] | None = Field(
+        None, description="Elastic model: a spring network, or continuum membrane and bending; default continuum "
+        "for xpbd and implicit_euler, springs for relaxation and symplectic_euler"
+    )
     neighbourhood: Annotated[Literal[4, 8, 24], BeforeValidator(_integer)] = Field(
-        24, description=f"Spring stencil, one of {NEIGHBOURHOODS}"
+        24, description=f"Spring stencil of a grid, one of {NEIGHBOURHOODS} (springs model)"
     )
     pin: list[str] = Field(
-        [], description='Pinned particles: "edge:left", "corner:left-top", "i:A-B", "j:A-B", "index:K"'
+        [], description='Pinned particles: "edge:left", "corner:left-top", "i:A-B", "j:A-B" (grids), "index:K"'
     )
+
+    @model_validator(mode="after")
+    def _resolution_fits_shape(self):
+        resolution = self.resolution
+        if self.mesh is None and self.shape == "disc" and resolution is not None:
+            if not isinstance(resolution, int) or isinstance(resolution, bool) or resolution < 1:
+                raise ValueError("resolution: a disc takes one number of rings >= 1")
+        if self.mesh is None and self.shape == "grid" and resolution is not None and not isinstance(resolution, tuple):
+            raise ValueError("resolution: a grid takes [nx, ny]")
+        return self
+
+    @field_validator("mesh")
+    @classmethod
+    def _exists(cls, path: str | None) -> str | None:
+        if path is not None and not Path(path).is_file():
+            raise ValueError("no such mesh file")
+        return path
+
+    @property
+    def grid_resolution(self) -> tuple[int, int]:
+        return self.resolution if isinstance(self.resolution, tuple) else (32, 32)
+
+    @property
+    def disc_rings(self) -> int:
+        return self.resolution if isinstance(self.resolution, int) else 20
 
 
 class SpringsSection(Section):
@@ -60,14 +105,40 @@ class SpringsSection(Section):
 
 
 class MaterialSection(Section):
-    density: float = Field(0.2, gt=0, description="Areal density [kg/m^2]")
-    damping: float = Field(0.5, ge=0, description="Mass-proportional air damping [1/s]")
-    springs: SpringsSection = Field(SpringsSection(), description="Spring constants per class")
+    preset: str | None = Field(
+        None, description="A measured fabric or alias (`clothsim presets`); keys given here override it; "
+        "without one, unspecified keys come from `cotton`"
+    )
+    density: float | None = Field(None, gt=0, description="Areal density [kg/m^2]")
+    stretch: WarpWeft | None = Field(
+        None, description="Uniaxial tensile stiffness E*h, one value or [warp, weft] [N/m]"
+    )
+    shear: NonNegative | None = Field(None, description="In-plane shear stiffness G*h [N/m]")
+    poisson: float | None = Field(None, ge=-0.99, le=0.99, description="Poisson ratio nu_12: weft contraction per warp strain [-]")
+    bend: WarpWeft | None = Field(None, description="Bending rigidity, one value or [warp, weft] [N*m]")
+    damping: float | None = Field(None, ge=0, description="Mass-proportional air damping, default 0.5 [1/s]")
+    springs: SpringsSection | None = Field(
+        None, description="Spring constants per class (springs model); default: derived from the SI material"
+    )
+
+    @field_validator("preset")
+    @classmethod
+    def _known(cls, name: str | None) -> str | None:
+        if name is not None and name not in preset_names():
+            close = difflib.get_close_matches(name, preset_names(), n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise ValueError(f"unknown preset{hint} (one of {', '.join(preset_names())})")
+        return name
 
 
 class SolverSection(Section):
-    name: str = Field("symplectic_euler", description="Solver: relaxation or symplectic_euler")
+    name: str = Field(DEFAULT_SOLVER, description=f"Solver: {', '.join(SOLVERS)}")
     substeps: int = Field(40, ge=1, description="Steps per frame")
+    iterations: int = Field(1, ge=1, description="xpbd only: Gauss-Seidel sweeps per step")
+    newton_iterations: int = Field(8, ge=1, description="implicit_euler only: most Newton iterations per step")
+    tolerance: float = Field(
+        1e-6, gt=0, description="implicit_euler only: Newton stops at |gradient| below this fraction of the weight [-]"
+    )
     gravity_step: float = Field(0.0002, gt=0, description="relaxation only: fall per step [m/step]")
     small_amount: float = Field(0.004, gt=0, description="relaxation only: move per unit strain [m/step]")
 

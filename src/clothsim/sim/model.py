@@ -7,9 +7,13 @@ import numpy.typing as npt
 
 from clothsim.core.types import FloatArray, IndexArray, Vec3Array, frozen
 from clothsim.geometry.colliders import ColliderBase, pack_colliders
+from clothsim.geometry.material_frame import material_coordinates, rest_shape_matrices
 from clothsim.geometry.mesh import TriangleMesh
 from clothsim.geometry.stencil import Springs
+from clothsim.geometry.topology import colour_groups, edge_quads
+from clothsim.sim.bending import hinge_angle_to_warp, hinge_weights
 from clothsim.sim.forces import Force, pack_forces
+from clothsim.sim.material import Material
 
 
 @dataclass(frozen=True)
@@ -35,6 +39,20 @@ class Model:
         neighbour_stiffness: ``stiffness`` in CSR order [N/m], shape (2 spring_count,).
         vertex_triangle_offset: CSR row starts of each particle's incident triangles, shape (particle_count + 1,).
         vertex_triangle: The incident triangles, shape (3 triangle_count,), int32.
+        material: The cloth's SI material, or None for a bare spring network.
+        membrane_dm_inv: Inverse rest edge matrix of each triangle in its material frame (warp first)
+            [1/m], shape (triangle_count, 2, 2); empty without a continuum membrane (``clothsim.sim.membrane``).
+        membrane_area: Rest area of each triangle [m^2], shape (triangle_count,) or (0,).
+        membrane_matrix: Voigt membrane stiffness C on (G11, G22, 2 G12) [N/m], shape (3, 3).
+        hinge: Bending hinges (v0, v1, v2, v3), edge v0-v1, shape (hinge_count, 4), int32; empty
+            without continuum bending (``clothsim.sim.bending``).
+        hinge_weight: The hinge weights K [-], shape (hinge_count, 4).
+        hinge_stiffness: ``B / (A0 + A1)`` of each hinge [N/m], shape (hinge_count,).
+        vertex_hinge_offset: CSR row starts of each particle's hinges, shape (particle_count + 1,).
+        vertex_hinge: The hinges of each particle, shape (4 hinge_count,), int32.
+        spring_colours, triangle_colours, hinge_colours: ``(order, offsets)`` graph colourings: the
+            elements ``order[offsets[c]:offsets[c + 1]]`` share no particle, so Gauss-Seidel solvers
+            update them concurrently (``clothsim.geometry.topology.colour_groups``).
         gravity: Gravitational acceleration [m/s^2], shape (3,).
         damping: Mass-proportional air damping coefficient [1/s].
         colliders: The colliders in scene order.
@@ -69,6 +87,18 @@ class Model:
     neighbour_stiffness: FloatArray
     vertex_triangle_offset: IndexArray
     vertex_triangle: IndexArray
+    material: Material | None
+    membrane_dm_inv: FloatArray
+    membrane_area: FloatArray
+    membrane_matrix: FloatArray
+    hinge: IndexArray
+    hinge_weight: FloatArray
+    hinge_stiffness: FloatArray
+    vertex_hinge_offset: IndexArray
+    vertex_hinge: IndexArray
+    spring_colours: tuple[IndexArray, IndexArray]
+    triangle_colours: tuple[IndexArray, IndexArray]
+    hinge_colours: tuple[IndexArray, IndexArray]
     gravity: FloatArray
     damping: float
     colliders: tuple[ColliderBase, ...]
@@ -99,6 +129,15 @@ class Model:
         return len(self.triangles)
 
     @property
+    def hinge_count(self) -> int:
+        return len(self.hinge)
+
+    @property
+    def continuum(self) -> bool:
+        """Whether the cloth has a membrane and bending hinges instead of (or besides) springs."""
+        return len(self.membrane_area) > 0
+
+    @property
     def pinned(self) -> IndexArray:
         """Indices of the pinned particles."""
         return np.flatnonzero(self.inv_mass == 0.0).astype(np.int32)
@@ -115,6 +154,9 @@ def build_model(
     damping: float = 0.0,
     colliders: tuple[ColliderBase, ...] = (),
     forces: tuple[Force, ...] = (),
+    material: Material | None = None,
+    continuum: bool = False,
+    corner_uv: npt.ArrayLike | None = None,
 ) -> Model:
     """Validate the inputs once and freeze them into a Model.
 
@@ -128,6 +170,10 @@ def build_model(
         damping: Mass-proportional air damping [1/s], >= 0.
         colliders: Colliders in the order contacts are resolved.
         forces: External forces (wind, drag).
+        material: The SI material; required with ``continuum``.
+        continuum: Add the membrane and bending energies of ``material`` on the mesh's triangles.
+        corner_uv: Texture coordinates of each triangle corner, shape (T, 3, 2), whose u gives the warp;
+            default: the mesh's per-vertex uv.
 
     Raises:
         ValueError: An input is out of range or not finite.
@@ -155,11 +201,15 @@ def build_model(
     if pinned_idx.size and (pinned_idx.min() < 0 or pinned_idx.max() >= count):
         raise ValueError("pinned indices must lie in 0..particle_count-1")
 
+    if continuum and material is None:
+        raise ValueError("a continuum cloth needs a material")
+
     inv_mass = 1.0 / mass_all
     inv_mass[pinned_idx] = 0.0
     offset, neighbour, neighbour_spring = _neighbour_csr(springs.pairs, count)
-    triangle_offset, triangle_of_vertex = _vertex_triangle_csr(mesh.triangles, count)
+    triangle_offset, triangle_of_vertex = _vertex_element_csr(mesh.triangles, count)
     packed = pack_colliders(tuple(colliders))
+    elastic = _continuum_terms(mesh, material, corner_uv) if continuum else _no_continuum_terms(count)
     force_kind, force_params, force_gusts = pack_forces(tuple(forces))
     return Model(
         x_rest=mesh.x,
@@ -178,6 +228,9 @@ def build_model(
         neighbour_stiffness=frozen(stiffness_all[neighbour_spring], np.float64),
         vertex_triangle_offset=frozen(triangle_offset, np.int32),
         vertex_triangle=frozen(triangle_of_vertex, np.int32),
+        material=material,
+        **elastic,
+        spring_colours=_frozen_colours(springs.pairs.reshape(-1, 2)),
         gravity=frozen(gravity_vec, np.float64),
         damping=float(damping),
         colliders=tuple(colliders),
@@ -197,13 +250,71 @@ def build_model(
     )
 
 
-def _vertex_triangle_csr(triangles: IndexArray, count: int) -> tuple[IndexArray, IndexArray]:
-    """Return (offset, triangle): the triangles around each vertex, for per-vertex gathers."""
-    corners = triangles.ravel()
+def _continuum_terms(mesh: TriangleMesh, material: Material, corner_uv) -> dict:
+    """Return the membrane and hinge fields of a Model for ``material`` on ``mesh``."""
+    uv = mesh.uv[mesh.triangles] if corner_uv is None else np.asarray(corner_uv, dtype=np.float64)
+    coords = material_coordinates(mesh.x, mesh.triangles, corner_uv=uv)
+    dm_inv, area = rest_shape_matrices(coords)
+    # the warp in 3D: the first column of the rest deformation from material to world coordinates
+    corners = mesh.x[mesh.triangles]
+    edges = np.stack([corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]], axis=2)  # (T, 3, 2)
+    warp = edges @ dm_inv[:, :, 0:1]
+    hinge = edge_quads(mesh.triangles)
+    weight, hinge_area = hinge_weights(mesh.x, hinge)
+    hinge_warp = warp[_triangle_of_hinge(mesh.triangles, hinge), :, 0]
+    rigidity = material.bending_rigidity(hinge_angle_to_warp(mesh.x, hinge, hinge_warp))
+    offset, of_vertex = _vertex_element_csr(hinge, mesh.vertex_count)
+    return dict(
+        membrane_dm_inv=frozen(dm_inv, np.float64),
+        membrane_area=frozen(area, np.float64),
+        membrane_matrix=frozen(material.membrane_matrix(), np.float64),
+        hinge=frozen(hinge, np.int32).reshape(-1, 4),
+        hinge_weight=frozen(weight, np.float64).reshape(-1, 4),
+        hinge_stiffness=frozen(rigidity / hinge_area, np.float64),
+        vertex_hinge_offset=frozen(offset, np.int32),
+        vertex_hinge=frozen(of_vertex, np.int32),
+        triangle_colours=_frozen_colours(mesh.triangles),
+        hinge_colours=_frozen_colours(hinge.reshape(-1, 4)),
+    )
+
+
+def _no_continuum_terms(count: int) -> dict:
+    empty_colours = (frozen(np.zeros(0), np.int32), frozen(np.zeros(1), np.int32))
+    return dict(
+        membrane_dm_inv=frozen(np.zeros((0, 2, 2)), np.float64),
+        membrane_area=frozen(np.zeros(0), np.float64),
+        membrane_matrix=frozen(np.zeros((3, 3)), np.float64),
+        hinge=frozen(np.zeros((0, 4)), np.int32),
+        hinge_weight=frozen(np.zeros((0, 4)), np.float64),
+        hinge_stiffness=frozen(np.zeros(0), np.float64),
+        vertex_hinge_offset=frozen(np.zeros(count + 1), np.int32),
+        vertex_hinge=frozen(np.zeros(0), np.int32),
+        triangle_colours=empty_colours,
+        hinge_colours=empty_colours,
+    )
+
+
+def _frozen_colours(elements: np.ndarray) -> tuple[IndexArray, IndexArray]:
+    order, offsets = colour_groups(elements)
+    return frozen(order, np.int32), frozen(offsets, np.int32)
+
+
+def _triangle_of_hinge(triangles: IndexArray, hinge: IndexArray) -> IndexArray:
+    """Return the triangle (v0, v1, v2) of each hinge, found by its sorted corner triple."""
+    width = np.int64(triangles.max()) + 1 if len(triangles) else 1
+    key = np.sort(triangles.astype(np.int64), axis=1) @ np.array([width * width, width, 1])
+    wanted = np.sort(hinge[:, :3].astype(np.int64), axis=1) @ np.array([width * width, width, 1])
+    order = np.argsort(key)
+    return order[np.searchsorted(key[order], wanted)]
+
+
+def _vertex_element_csr(elements: IndexArray, count: int) -> tuple[IndexArray, IndexArray]:
+    """Return (offset, element): the elements around each vertex, for per-vertex gathers."""
+    corners = elements.ravel()
     order = np.argsort(corners, kind="stable")
     offset = np.zeros(count + 1, dtype=np.int64)
     np.cumsum(np.bincount(corners, minlength=count), out=offset[1:])
-    return offset, (order // 3)
+    return offset, (order // elements.shape[1])
 
 
 def _neighbour_csr(pairs: IndexArray, count: int) -> tuple[IndexArray, IndexArray, IndexArray]:

@@ -5,6 +5,7 @@ import numpy.typing as npt
 import scipy.sparse as sp
 from scipy.sparse.linalg import ArpackError, ArpackNoConvergence, eigsh
 
+from clothsim.sim.hessian import assemble, block_pattern, to_scipy
 from clothsim.sim.model import Model
 
 
@@ -29,18 +30,32 @@ def stiffness_matrix(model: Model, spring_stiffness: npt.ArrayLike) -> sp.csr_ma
     return sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(cols))), shape=(size, size))
 
 
-def largest_eigenvalue(model: Model, spring_stiffness: npt.ArrayLike, weight: npt.ArrayLike) -> float:
+def elastic_stiffness_matrix(model: Model) -> sp.csr_matrix:
+    """Return the rest-state Hessian of every elastic term [N/m], shape (3N, 3N): springs, membrane, bending."""
+    pattern = block_pattern(model)
+    values = np.zeros((pattern.block_count, 3, 3))
+    assemble(model, pattern, np.ascontiguousarray(model.x_rest), values)
+    return to_scipy(pattern, values).tocsr()
+
+
+def largest_eigenvalue(
+    model: Model, spring_stiffness: npt.ArrayLike, weight: npt.ArrayLike, *, continuum: bool = False
+) -> float:
     """Return the largest eigenvalue of ``W^(1/2) K W^(1/2)`` with ``W = diag(weight)`` per particle.
 
-    With ``weight = inv_mass`` this is ``omega_max^2`` [1/s^2] of the free, pinned-aware mesh. Uses
+    K is the springs' stiffness matrix with constants ``spring_stiffness``, or with ``continuum`` the
+    full elastic Hessian at rest (``elastic_stiffness_matrix``). With ``weight = inv_mass`` this is
+    ``omega_max^2`` [1/s^2] of the free, pinned-aware mesh. Uses
     Lanczos (ARPACK); if it does not converge, falls back to the Gershgorin bound, which is an upper
     bound and therefore still safe for a stability limit.
     """
-    if model.spring_count == 0:
+    continuum = continuum and model.continuum
+    if model.spring_count == 0 and not continuum:
         return 0.0
     root = np.sqrt(np.repeat(np.asarray(weight, dtype=np.float64), 3))
     scale = sp.diags(root)
-    matrix = (scale @ stiffness_matrix(model, spring_stiffness) @ scale).tocsr()
+    stiffness = elastic_stiffness_matrix(model) if continuum else stiffness_matrix(model, spring_stiffness)
+    matrix = (scale @ stiffness @ scale).tocsr()
     try:
         value = eigsh(matrix, k=1, which="LA", tol=1e-4, maxiter=2000, return_eigenvectors=False)[0]
         return float(max(value, 0.0))

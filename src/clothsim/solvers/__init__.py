@@ -4,11 +4,15 @@ import dataclasses
 from typing import Any
 
 from clothsim.solvers.base import Solver
+from clothsim.solvers.implicit_euler import SolverImplicitEuler
 from clothsim.solvers.relaxation import SolverRelaxation
 from clothsim.solvers.symplectic_euler import SolverSymplecticEuler
+from clothsim.solvers.xpbd import SolverXPBD
 
-SOLVERS: dict[str, type] = {cls.name: cls for cls in (SolverRelaxation, SolverSymplecticEuler)}
-DEFAULT_SOLVER = "symplectic_euler"
+SOLVERS: dict[str, type] = {
+    cls.name: cls for cls in (SolverRelaxation, SolverSymplecticEuler, SolverXPBD, SolverImplicitEuler)
+}
+DEFAULT_SOLVER = "xpbd"
 
 
 def make_solver(name: str, **params: Any) -> Solver:

@@ -4,7 +4,9 @@ Rules for writing a new solver:
 
 1. A solver is a frozen dataclass of its parameters, each with a unit in its docstring, a
    ``name`` class attribute under which it is registered in ``clothsim.solvers.SOLVERS``, and a
-   ``dynamic`` class attribute: True when it integrates velocities (mass, forces, friction).
+   ``dynamic`` class attribute: True when it integrates velocities (mass, forces, friction), and a
+   ``default_model`` class attribute: the elastic model a scene gets when it names none ("springs"
+   or "continuum"). Every solver moves every elastic term the Model holds.
 2. ``step(model, state_in, state_out, dt)`` reads ``state_in`` and writes every field of
    ``state_out`` (``x``, ``v``, ``t = state_in.t + dt``). It never mutates ``model`` or ``state_in``
    and allocates nothing: the work happens in compiled kernels over the Model's flat arrays.
@@ -24,6 +26,7 @@ from clothsim.sim.simulate import Stepper
 class Solver(Stepper, Protocol):
     name: ClassVar[str]
     dynamic: ClassVar[bool]
+    default_model: ClassVar[str]
 
     def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
         """Return one message per reason a run of ``substeps`` steps per ``frame_dt`` [s] may be unstable."""

@@ -39,6 +39,7 @@ class SolverRelaxation:
     small_amount: float = 0.004
     name: ClassVar[str] = "relaxation"
     dynamic: ClassVar[bool] = False
+    default_model: ClassVar[str] = "springs"
 
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
         state_out.t = state_in.t + dt

@@ -7,6 +7,7 @@ import numpy as np
 from numba import njit, prange
 
 from clothsim.sim.contacts import resolve_contact
+from clothsim.sim.elastic import continuum_force
 from clothsim.sim.forces import external_force
 from clothsim.sim.model import Model
 from clothsim.sim.springs import spring_force
@@ -16,11 +17,11 @@ from clothsim.sim.state import State, update_collider_poses
 
 @dataclass(frozen=True)
 class SolverSymplecticEuler:
-    """Symplectic Euler on Hooke springs, external forces, gravity and mass-proportional air damping.
+    """Symplectic Euler on every elastic term, external forces, gravity and mass-proportional air damping.
 
     Per step, for every free particle::
 
-        v_new = (v + dt * ((f_springs + f_external) / m + g)) / (1 + c dt)
+        v_new = (v + dt * ((f_elastic + f_external) / m + g)) / (1 + c dt)
         x_new = x + dt * v_new
 
     then contact, collider by collider: the step is swept in the collider's frame (no tunnelling
@@ -28,7 +29,7 @@ class SolverSymplecticEuler:
     velocity into the surface is removed and Coulomb friction applied, relative to the moving surface
     (``clothsim.sim.contacts.resolve_contact``). With ``c = 0`` free
     fall is exact at the discrete level, ``x_n = x0 + v0 n dt + g dt^2 n (n + 1) / 2``, and linear
-    and angular momentum of the springs are conserved to round-off. The damping ``-c m v`` is taken
+    and angular momentum of the elastic forces are conserved to round-off. The damping ``-c m v`` is taken
     implicitly, so it never destabilises. Stable while ``dt < 2 / omega_max``, ``omega_max`` the
     highest eigenfrequency of the linearised mesh (``run_warnings`` computes it); on a
     harmonic mode of frequency omega the scheme oscillates at ``(2/dt) asin(omega dt / 2)`` with no
@@ -37,6 +38,7 @@ class SolverSymplecticEuler:
 
     name: ClassVar[str] = "symplectic_euler"
     dynamic: ClassVar[bool] = True
+    default_model: ClassVar[str] = "springs"
 
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
         state_out.t = state_in.t + dt
@@ -45,6 +47,8 @@ class SolverSymplecticEuler:
             state_in.x, state_in.v, state_out.x, state_out.v, model.inv_mass, model.gravity,
             model.neighbour_offset, model.neighbour, model.neighbour_rest_length, model.neighbour_stiffness,
             model.triangles, model.vertex_triangle_offset, model.vertex_triangle,
+            model.membrane_dm_inv, model.membrane_area, model.membrane_matrix,
+            model.hinge, model.hinge_weight, model.hinge_stiffness, model.vertex_hinge_offset, model.vertex_hinge,
             model.force_kind, model.force_params, model.force_gusts,
             model.collider_kind, model.collider_params, model.collider_data,
             state_in.collider_pose, state_out.collider_pose, model.collider_thickness, model.collider_friction,
@@ -52,8 +56,8 @@ class SolverSymplecticEuler:
         )  # fmt: skip
 
     def stable_time_step(self, model: Model) -> float:
-        """Return ``2 / omega_max`` [s] of the rest-state network (inf without springs)."""
-        omega_squared = largest_eigenvalue(model, model.stiffness, model.inv_mass)
+        """Return ``2 / omega_max`` [s] of the rest-state elastic terms (inf without any)."""
+        omega_squared = largest_eigenvalue(model, model.stiffness, model.inv_mass, continuum=True)
         return 2.0 / np.sqrt(omega_squared) if omega_squared > 0.0 else np.inf
 
     def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
@@ -76,7 +80,8 @@ class SolverSymplecticEuler:
 def symplectic_euler_kernel(
     x_in, v_in, x_out, v_out, inv_mass, gravity,
     neighbour_offset, neighbour, neighbour_rest_length, neighbour_stiffness,
-    triangles, vertex_triangle_offset, vertex_triangle, force_kind, force_params, force_gusts,
+    triangles, vertex_triangle_offset, vertex_triangle, membrane_dm_inv, membrane_area, membrane_matrix,
+    hinge, hinge_weight, hinge_stiffness, vertex_hinge_offset, vertex_hinge, force_kind, force_params, force_gusts,
     collider_kind, collider_params, collider_data, pose_in, pose_out, collider_thickness, collider_friction,
     damping, t, dt,
 ):  # fmt: skip
@@ -90,8 +95,15 @@ def symplectic_euler_kernel(
             v_out[p, 1] = 0.0
             v_out[p, 2] = 0.0
             continue
-        # spring and external forces
+        # elastic and external forces
         fx, fy, fz = spring_force(p, x_in, neighbour_offset, neighbour, neighbour_rest_length, neighbour_stiffness)
+        gx, gy, gz = continuum_force(
+            p, x_in, triangles, vertex_triangle_offset, vertex_triangle, membrane_dm_inv, membrane_area,
+            membrane_matrix, hinge, hinge_weight, hinge_stiffness, vertex_hinge_offset, vertex_hinge,
+        )  # fmt: skip
+        fx += gx
+        fy += gy
+        fz += gz
         if force_kind.shape[0]:
             ex, ey, ez = external_force(
                 p,

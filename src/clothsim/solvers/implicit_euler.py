@@ -1,0 +1,253 @@
+"""Backward (implicit) Euler: Newton on the incremental potential, conjugate gradients on the block sparse Hessian."""
+
+from dataclasses import dataclass, field
+from typing import ClassVar
+
+import numpy as np
+from numba import njit, prange
+
+from clothsim.sim.contacts import resolve_contact
+from clothsim.sim.elastic import elastic_energy, elastic_forces
+from clothsim.sim.forces import external_force
+from clothsim.sim.hessian import assemble, block_multiply, block_pattern
+from clothsim.sim.model import Model
+from clothsim.sim.state import State, update_collider_poses
+
+
+@dataclass(frozen=True)
+class SolverImplicitEuler:
+    """Backward Euler on every elastic term, with gravity and external forces taken at the step's start.
+
+    Per step: ``(1 + c dt) M (x' - x) / dt^2 - M v / dt = f_elastic(x') + f_ext + M g``, i.e. x' minimises
+    the incremental potential ``Phi(y) = |y - x_hat|^2_M' / (2 dt^2) + E(y)`` with ``M' = (1 + c dt) M``
+    and ``x_hat = x + (dt v + dt^2 (g + f_ext / m)) / (1 + c dt)`` (Martin et al. 2011, "Example-based
+    elastic materials"; Gast et al. 2015, "Optimization integrator for large time steps"). Newton
+    iterations solve ``(M' / dt^2 + H) dx = -grad Phi`` by block-Jacobi preconditioned conjugate
+    gradients over the 3 x 3 block sparse Hessian H (``clothsim.sim.hessian``: every term projected to
+    be positive semi-definite, so each direction descends), with a backtracking line search on Phi.
+    Pinned particles are fixed degrees of freedom (their rows are dropped). Then ``v' = (x' - x) / dt``
+    and contact as in the explicit solvers: the step is swept against each collider, projected out of
+    it, and Coulomb friction applied relative to the collider surface (contacts are resolved after the
+    elastic solve rather than inside it).
+
+    Stability: unconditionally stable (Phi has a minimiser for every dt); backward Euler damps the
+    highest modes numerically, more the larger dt. dt = 1/60 s is fine for the stiffest measured fabric.
+
+    Attributes:
+        newton_iterations: Most Newton iterations per step.
+        tolerance: Newton stops when ``|grad Phi|`` falls below this fraction of ``|M g|`` [-].
+        cg_iterations: Most conjugate-gradient iterations per Newton iteration.
+        cg_tolerance: CG stops at this relative residual [-].
+    """
+
+    name: ClassVar[str] = "implicit_euler"
+    dynamic: ClassVar[bool] = True
+    default_model: ClassVar[str] = "continuum"
+
+    newton_iterations: int = 8
+    tolerance: float = 1e-6
+    cg_iterations: int = 400
+    cg_tolerance: float = 1e-4
+    _workspace: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
+        work = self._workspace_for(model)
+        state_out.t = state_in.t + dt
+        update_collider_poses(model, state_out)
+        x_hat, x, gradient, direction = work["x_hat"], state_out.x, work["gradient"], work["direction"]
+        inertia = (1.0 + model.damping * dt) / (dt * dt) * model.mass
+        free = work["free"]
+        _predict(state_in.x, state_in.v, x_hat, model.inv_mass, model.gravity, model.triangles,
+                 model.vertex_triangle_offset, model.vertex_triangle, model.force_kind, model.force_params,
+                 model.force_gusts, model.damping, state_in.t, dt)  # fmt: skip
+        x[:] = x_hat
+        scale = np.linalg.norm(model.mass[free] * np.linalg.norm(model.gravity)) or 1.0
+        potential = self._potential(model, x, x_hat, inertia)
+        residual = np.inf
+        for _ in range(self.newton_iterations):
+            elastic_forces(model, x, work["force"])
+            _gradient(x, x_hat, inertia, work["force"], model.inv_mass, gradient)
+            residual = np.linalg.norm(gradient) / scale
+            if residual < self.tolerance:
+                break
+            assemble(model, work["pattern"], x, work["values"])
+            _add_inertia(work["values"], work["pattern"].diagonal, inertia)
+            pattern = work["pattern"]
+            _conjugate_gradient(
+                pattern.row_offset, pattern.column, work["values"], pattern.diagonal, model.inv_mass, gradient,
+                direction, work["r"], work["z"], work["p"], work["q"], work["block_inverse"],
+                self.cg_iterations, self.cg_tolerance,
+            )  # fmt: skip
+            # backtracking line search on the incremental potential
+            trial, step_length = work["trial"], 1.0
+            slope = float(np.sum(gradient * direction))
+            while True:
+                np.add(x, step_length * direction, out=trial)
+                candidate = self._potential(model, trial, x_hat, inertia)
+                if candidate <= potential + 1e-4 * step_length * slope or step_length < 1e-4:
+                    break
+                step_length *= 0.5
+            x[:] = trial
+            potential = candidate
+        work["last_residual"] = float(residual)
+        _finish(state_in.x, x, state_out.v, model.inv_mass, dt, model.collider_kind, model.collider_params,
+                model.collider_data, state_in.collider_pose, state_out.collider_pose, model.collider_thickness,
+                model.collider_friction)  # fmt: skip
+
+    def residual(self, model: Model) -> float:
+        """Return the last step's relative Newton residual ``|grad Phi| / |M g|`` [-] before contact."""
+        return self._workspace_for(model)["last_residual"]
+
+    def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
+        """Backward Euler has no stability limit on dt; it warns about nothing."""
+        return []
+
+    @staticmethod
+    def _potential(model: Model, y: np.ndarray, x_hat: np.ndarray, inertia: np.ndarray) -> float:
+        return 0.5 * float(np.sum(inertia[:, None] * (y - x_hat) ** 2)) + elastic_energy(model, y)
+
+    def _workspace_for(self, model: Model) -> dict:
+        """Return the solver's arrays for ``model``, allocated on its first step."""
+        work = self._workspace
+        if work.get("model") is not model:
+            work.clear()
+            pattern = block_pattern(model)
+            shape = (model.particle_count, 3)
+            work.update(model=model, pattern=pattern, values=np.zeros((pattern.block_count, 3, 3)),
+                        block_inverse=np.zeros((model.particle_count, 3, 3)), free=model.inv_mass > 0.0,
+                        last_residual=0.0, **{name: np.zeros(shape) for name in
+                        ("x_hat", "gradient", "direction", "force", "trial", "r", "z", "p", "q")})  # fmt: skip
+        return work
+
+
+@njit(cache=True, parallel=True)
+def _predict(x, v, x_hat, inv_mass, gravity, triangles, vertex_triangle_offset, vertex_triangle,
+             force_kind, force_params, force_gusts, damping, t, dt):  # fmt: skip
+    """x_hat = x + (dt v + dt^2 (g + f_ext / m)) / (1 + c dt); pinned particles stay."""
+    damp = 1.0 / (1.0 + damping * dt)
+    for p in prange(x.shape[0]):
+        w = inv_mass[p]
+        if w == 0.0:
+            for k in range(3):
+                x_hat[p, k] = x[p, k]
+            continue
+        fx, fy, fz = 0.0, 0.0, 0.0
+        if force_kind.shape[0]:
+            fx, fy, fz = external_force(p, x, v, t, triangles, vertex_triangle_offset, vertex_triangle,
+                                        force_kind, force_params, force_gusts)  # fmt: skip
+        x_hat[p, 0] = x[p, 0] + (dt * v[p, 0] + dt * dt * (gravity[0] + w * fx)) * damp
+        x_hat[p, 1] = x[p, 1] + (dt * v[p, 1] + dt * dt * (gravity[1] + w * fy)) * damp
+        x_hat[p, 2] = x[p, 2] + (dt * v[p, 2] + dt * dt * (gravity[2] + w * fz)) * damp
+
+
+@njit(cache=True, parallel=True)
+def _gradient(x, x_hat, inertia, force, inv_mass, gradient):
+    """grad Phi = M' (x - x_hat) / dt^2 - f_elastic, zero on pinned particles."""
+    for p in prange(x.shape[0]):
+        for k in range(3):
+            gradient[p, k] = 0.0 if inv_mass[p] == 0.0 else inertia[p] * (x[p, k] - x_hat[p, k]) - force[p, k]
+
+
+@njit(cache=True)
+def _add_inertia(values, diagonal, inertia):
+    for p in range(diagonal.shape[0]):
+        for k in range(3):
+            values[diagonal[p], k, k] += inertia[p]
+
+
+@njit(cache=True)
+def _conjugate_gradient(row_offset, column, values, diagonal, inv_mass, gradient, direction, r, z, p, q,
+                        block_inverse, iterations, tolerance):  # fmt: skip
+    """Solve ``A direction = -gradient`` on the free particles by block-Jacobi preconditioned CG."""
+    count = gradient.shape[0]
+    for i in range(count):
+        _invert3(values[diagonal[i]], block_inverse[i])
+        for k in range(3):
+            direction[i, k] = 0.0
+            r[i, k] = 0.0 if inv_mass[i] == 0.0 else -gradient[i, k]
+    rz = _precondition(block_inverse, inv_mass, r, z)
+    norm0 = np.sqrt(_dot(r, r))
+    if norm0 == 0.0:
+        return
+    for i in range(count):
+        for k in range(3):
+            p[i, k] = z[i, k]
+    for _ in range(iterations):
+        block_multiply(row_offset, column, values, p, q)
+        for i in range(count):
+            if inv_mass[i] == 0.0:
+                q[i, 0] = q[i, 1] = q[i, 2] = 0.0
+        pq = _dot(p, q)
+        if pq <= 0.0:
+            break
+        alpha = rz / pq
+        for i in range(count):
+            for k in range(3):
+                direction[i, k] += alpha * p[i, k]
+                r[i, k] -= alpha * q[i, k]
+        if np.sqrt(_dot(r, r)) < tolerance * norm0:
+            break
+        rz_new = _precondition(block_inverse, inv_mass, r, z)
+        beta = rz_new / rz
+        for i in range(count):
+            for k in range(3):
+                p[i, k] = z[i, k] + beta * p[i, k]
+        rz = rz_new
+
+
+@njit(cache=True, inline="always")
+def _dot(a, b):
+    total = 0.0
+    for i in range(a.shape[0]):
+        total += a[i, 0] * b[i, 0] + a[i, 1] * b[i, 1] + a[i, 2] * b[i, 2]
+    return total
+
+
+@njit(cache=True, inline="always")
+def _precondition(block_inverse, inv_mass, r, z):
+    """z = P r with the inverted diagonal blocks; return r . z."""
+    rz = 0.0
+    for i in range(r.shape[0]):
+        for a in range(3):
+            z[i, a] = 0.0 if inv_mass[i] == 0.0 else (
+                block_inverse[i, a, 0] * r[i, 0] + block_inverse[i, a, 1] * r[i, 1] + block_inverse[i, a, 2] * r[i, 2]
+            )  # fmt: skip
+            rz += r[i, a] * z[i, a]
+    return rz
+
+
+@njit(cache=True, inline="always")
+def _invert3(m, out):
+    """Write the inverse of the 3 x 3 matrix m into out (cofactors over the determinant)."""
+    c00 = m[1, 1] * m[2, 2] - m[1, 2] * m[2, 1]
+    c01 = m[1, 2] * m[2, 0] - m[1, 0] * m[2, 2]
+    c02 = m[1, 0] * m[2, 1] - m[1, 1] * m[2, 0]
+    inv = 1.0 / (m[0, 0] * c00 + m[0, 1] * c01 + m[0, 2] * c02)
+    out[0, 0] = c00 * inv
+    out[1, 0] = c01 * inv
+    out[2, 0] = c02 * inv
+    out[0, 1] = (m[0, 2] * m[2, 1] - m[0, 1] * m[2, 2]) * inv
+    out[1, 1] = (m[0, 0] * m[2, 2] - m[0, 2] * m[2, 0]) * inv
+    out[2, 1] = (m[0, 1] * m[2, 0] - m[0, 0] * m[2, 1]) * inv
+    out[0, 2] = (m[0, 1] * m[1, 2] - m[0, 2] * m[1, 1]) * inv
+    out[1, 2] = (m[0, 2] * m[1, 0] - m[0, 0] * m[1, 2]) * inv
+    out[2, 2] = (m[0, 0] * m[1, 1] - m[0, 1] * m[1, 0]) * inv
+
+
+@njit(cache=True, parallel=True)
+def _finish(x_in, x_out, v_out, inv_mass, dt, collider_kind, collider_params, collider_data, pose_in, pose_out,
+            collider_thickness, collider_friction):  # fmt: skip
+    """v' = (x' - x) / dt, then contact along the step."""
+    for p in prange(x_in.shape[0]):
+        if inv_mass[p] == 0.0:
+            v_out[p, 0] = v_out[p, 1] = v_out[p, 2] = 0.0
+            continue
+        vx = (x_out[p, 0] - x_in[p, 0]) / dt
+        vy = (x_out[p, 1] - x_in[p, 1]) / dt
+        vz = (x_out[p, 2] - x_in[p, 2]) / dt
+        px, py, pz, vx, vy, vz = resolve_contact(
+            x_in[p, 0], x_in[p, 1], x_in[p, 2], x_out[p, 0], x_out[p, 1], x_out[p, 2], vx, vy, vz, dt,
+            collider_kind, collider_params, collider_data, pose_in, pose_out, collider_thickness, collider_friction,
+        )  # fmt: skip
+        x_out[p, 0], x_out[p, 1], x_out[p, 2] = px, py, pz
+        v_out[p, 0], v_out[p, 1], v_out[p, 2] = vx, vy, vz
