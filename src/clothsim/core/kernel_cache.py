@@ -53,7 +53,14 @@ def _numba_internal(name: str):
 
 
 def install() -> None:
-    """Put the package-wide locators first in numba's list (once)."""
+    """Put the package-wide locators first in numba's list (once).
+
+    The stamp is taken now, at ``import clothsim``, next to when the kernels' modules are read: taken
+    at the first compilation instead, sources edited while a process ran would stamp the old code
+    with the new sources' hash, and later processes would load that stale code (seen during
+    development with a long test run open).
+    """
+    package_stamp()
     impl = _numba_internal("CacheImpl")
     names = ("UserProvidedCacheLocator", "InTreeCacheLocator", "UserWideCacheLocator")  # numba's order
     bases = [_numba_internal(name) for name in names]

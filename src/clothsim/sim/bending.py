@@ -1,6 +1,21 @@
-"""Discrete bending: the quadratic isometric bending energy on the hinges of a triangle mesh.
+"""Discrete bending: quadratic energies ``E = k |sum_i K_i x_i|^2 / 2`` on small stencils of particles.
 
-Every interior edge (v0, v1) with opposite corners v2 and v3 is a hinge. Its energy is
+Each bending element is up to four particles with weights K that sum to zero and annihilate the flat
+rest layout, so that a flat cloth and every rigid motion of it store nothing; the energy is quadratic
+in x with the constant Hessian ``k K K^T (x) I3``: linear forces, exact momentum conservation, and a
+constant matrix for implicit solvers. Cloth is woven flat, so bending's rest state is flat whatever
+the rest shape of the mesh. Two families:
+
+Fibres, on grids (i along the warp, j along the weft): the yarns of a woven cloth. Three particles
+in a row (weights 1, -2, 1) bend like the heavy elastica's beam, ``|x_{i-1} - 2 x_i + x_{i+1}| = h^2 kappa``
+for a fibre bent to curvature kappa, with ``k = B_warp A_i / hx^4`` (A_i the particle's lumped area);
+likewise along columns with B_weft; and each cell's twist ``x_{i,j} - x_{i+1,j} - x_{i,j+1} + x_{i+1,j+1}
+= hx hy kappa_12`` with ``k = 4 B_twist / (hx hy)``. Together: the orthotropic plate with no bending
+Poisson coupling, ``E = 1/2 int B_warp k11^2 + B_weft k22^2 + 4 B_twist k12^2 dA``, whose strip along
+a direction at 45 degrees has rigidity ``(B_warp + B_weft) / 4 + B_twist``, set equal to the measured
+B_diagonal. A grid cantilever then is the finite-difference elastica and converges at second order.
+
+Hinges, on any mesh. Every interior edge (v0, v1) with opposite corners v2 and v3 is a hinge. Its energy is
 ``E = k |sum_i K_i x_i|^2 / 2`` where the weights K annihilate every affine function of the flat rest
 hinge (so a flat cloth, and any rigid motion of it, stores nothing) and ``k = B / (A0 + A1)``
 with the hinge's triangle areas A0, A1 and bending rigidity B [N*m]. For a surface bent
@@ -59,9 +74,53 @@ def hinge_angle_to_warp(x_rest: Vec3Array, quads: IndexArray, warp: Vec3Array) -
     return np.arcsin(np.clip(cos_edge, 0.0, 1.0))  # the normal is 90 degrees from the edge
 
 
+def fibre_elements(
+    grid_resolution: tuple[int, int], x_rest: Vec3Array, area: FloatArray, bend: tuple[float, float, float]
+) -> tuple[IndexArray, FloatArray, FloatArray]:
+    """Return the fibre and twist elements of a grid: ``(element (S, 4), weight (S, 4), stiffness (S,))``.
+
+    Three-particle elements repeat their centre particle in the fourth column with weight 0.
+
+    Args:
+        grid_resolution: ``(nx, ny)``; particle ``i + nx*j``.
+        x_rest: Rest positions [m], shape (nx*ny, 3).
+        area: Lumped rest area of each particle [m^2], shape (nx*ny,).
+        bend: Bending rigidity (warp, diagonal, weft) [N*m].
+
+    Raises:
+        ValueError: If the diagonal rigidity is below ``(warp + weft) / 4`` (a negative twist rigidity).
+    """
+    warp, diagonal, weft = bend
+    twist = diagonal - (warp + weft) / 4.0
+    if twist < -1e-12 * max(bend):
+        raise ValueError(f"bend {bend} [N*m]: the diagonal rigidity must be at least (warp + weft) / 4 on a grid")
+    nx, ny = grid_resolution
+    index = np.arange(nx * ny).reshape(ny, nx)
+    elements, weights, stiffness = [], [], []
+    # fibres: warp along rows, weft along columns
+    for rigidity, previous, centre, following in (
+        (warp, index[:, :-2], index[:, 1:-1], index[:, 2:]),
+        (weft, index[:-2, :], index[1:-1, :], index[2:, :]),
+    ):
+        previous, centre, following = previous.ravel(), centre.ravel(), following.ravel()
+        spacing = 0.5 * (np.linalg.norm(x_rest[following] - x_rest[centre], axis=1)
+                         + np.linalg.norm(x_rest[centre] - x_rest[previous], axis=1))  # fmt: skip
+        elements.append(np.stack([previous, centre, following, centre], axis=1))
+        weights.append(np.tile([1.0, -2.0, 1.0, 0.0], (len(centre), 1)))
+        stiffness.append(rigidity * area[centre] / spacing**4)
+    # twist: the mixed difference of each cell
+    a, b, c, d = index[:-1, :-1].ravel(), index[:-1, 1:].ravel(), index[1:, :-1].ravel(), index[1:, 1:].ravel()
+    hx = np.linalg.norm(x_rest[b] - x_rest[a], axis=1)
+    hy = np.linalg.norm(x_rest[c] - x_rest[a], axis=1)
+    elements.append(np.stack([a, b, c, d], axis=1))
+    weights.append(np.tile([1.0, -1.0, -1.0, 1.0], (len(a), 1)))
+    stiffness.append(np.full(len(a), 4.0 * max(twist, 0.0)) / (hx * hy))
+    return np.concatenate(elements).astype(np.int32), np.concatenate(weights), np.concatenate(stiffness)
+
+
 @njit(cache=True, inline="always")
-def hinge_vector(x, quad, weight):
-    """Return ``sum_i K_i x_i`` of one hinge [m]: zero when flat, ``|e| theta`` for a small fold theta."""
+def bend_vector(x, quad, weight):
+    """Return ``sum_i K_i x_i`` of one bending element [m]: zero when flat (for a hinge, ``|e| theta`` for a small fold theta)."""
     cx = 0.0
     cy = 0.0
     cz = 0.0

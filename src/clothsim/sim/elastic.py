@@ -7,7 +7,7 @@ element's force at that corner, so that parallel kernels need neither atomics no
 import numpy as np
 from numba import njit, prange
 
-from clothsim.sim.bending import hinge_vector
+from clothsim.sim.bending import bend_vector
 from clothsim.sim.membrane import deformation_gradient, green_strain, membrane_stress
 from clothsim.sim.model import Model
 from clothsim.sim.springs import spring_force
@@ -26,7 +26,7 @@ def corner_row(dm_inv, corner):
 @njit(cache=True, inline="always")
 def continuum_force(
     p, x, triangles, vertex_triangle_offset, vertex_triangle, membrane_dm_inv, membrane_area, membrane_matrix,
-    hinge, hinge_weight, hinge_stiffness, vertex_hinge_offset, vertex_hinge,
+    bend_element, bend_weight, bend_stiffness, vertex_bend_offset, vertex_bend,
 ):  # fmt: skip
     """Return the membrane and bending force on particle p [N]: ``-dE/dx_p``."""
     fx = 0.0
@@ -50,12 +50,12 @@ def continuum_force(
             fy -= area * (f0y * g0 + f1y * g1)
             fz -= area * (f0z * g0 + f1z * g1)
     # bending: f_corner = -k K_corner sum_i K_i x_i
-    for entry in range(vertex_hinge_offset[p], vertex_hinge_offset[p + 1]):
-        h = vertex_hinge[entry]
-        cx, cy, cz = hinge_vector(x, hinge[h], hinge_weight[h])
+    for entry in range(vertex_bend_offset[p], vertex_bend_offset[p + 1]):
+        h = vertex_bend[entry]
+        cx, cy, cz = bend_vector(x, bend_element[h], bend_weight[h])
         for corner in range(4):
-            if hinge[h, corner] == p:
-                scale = hinge_stiffness[h] * hinge_weight[h, corner]
+            if bend_element[h, corner] == p:
+                scale = bend_stiffness[h] * bend_weight[h, corner]
                 fx -= scale * cx
                 fy -= scale * cy
                 fz -= scale * cz
@@ -66,13 +66,13 @@ def continuum_force(
 def _elastic_force_kernel(
     x, f_out, neighbour_offset, neighbour, neighbour_rest_length, neighbour_stiffness,
     triangles, vertex_triangle_offset, vertex_triangle, membrane_dm_inv, membrane_area, membrane_matrix,
-    hinge, hinge_weight, hinge_stiffness, vertex_hinge_offset, vertex_hinge,
+    bend_element, bend_weight, bend_stiffness, vertex_bend_offset, vertex_bend,
 ):  # fmt: skip
     for p in prange(x.shape[0]):
         fx, fy, fz = spring_force(p, x, neighbour_offset, neighbour, neighbour_rest_length, neighbour_stiffness)
         gx, gy, gz = continuum_force(
             p, x, triangles, vertex_triangle_offset, vertex_triangle, membrane_dm_inv, membrane_area,
-            membrane_matrix, hinge, hinge_weight, hinge_stiffness, vertex_hinge_offset, vertex_hinge,
+            membrane_matrix, bend_element, bend_weight, bend_stiffness, vertex_bend_offset, vertex_bend,
         )  # fmt: skip
         f_out[p, 0] = fx + gx
         f_out[p, 1] = fy + gy
@@ -92,14 +92,14 @@ def elastic_arrays(model: Model) -> tuple:
         model.neighbour_offset, model.neighbour, model.neighbour_rest_length, model.neighbour_stiffness,
         model.triangles, model.vertex_triangle_offset, model.vertex_triangle,
         model.membrane_dm_inv, model.membrane_area, model.membrane_matrix,
-        model.hinge, model.hinge_weight, model.hinge_stiffness, model.vertex_hinge_offset, model.vertex_hinge,
+        model.bend_element, model.bend_weight, model.bend_stiffness, model.vertex_bend_offset, model.vertex_bend,
     )  # fmt: skip
 
 
 @njit(cache=True)
 def _elastic_energy_kernel(
     x, springs, rest_length, stiffness, triangles, membrane_dm_inv, membrane_area, membrane_matrix,
-    hinge, hinge_weight, hinge_stiffness,
+    bend_element, bend_weight, bend_stiffness,
 ):  # fmt: skip
     energy = 0.0
     for s in range(springs.shape[0]):
@@ -114,9 +114,9 @@ def _elastic_energy_kernel(
         e0, e1, e2 = green_strain(f0x, f0y, f0z, f1x, f1y, f1z)
         s0, s1, s2 = membrane_stress(e0, e1, e2, membrane_matrix)
         energy += 0.5 * membrane_area[t] * (e0 * s0 + e1 * s1 + e2 * s2)
-    for h in range(hinge.shape[0]):
-        cx, cy, cz = hinge_vector(x, hinge[h], hinge_weight[h])
-        energy += 0.5 * hinge_stiffness[h] * (cx * cx + cy * cy + cz * cz)
+    for h in range(bend_element.shape[0]):
+        cx, cy, cz = bend_vector(x, bend_element[h], bend_weight[h])
+        energy += 0.5 * bend_stiffness[h] * (cx * cx + cy * cy + cz * cz)
     return energy
 
 
@@ -126,6 +126,6 @@ def elastic_energy(model: Model, x: np.ndarray) -> float:
         _elastic_energy_kernel(
             x, model.springs, model.rest_length, model.stiffness, model.triangles,
             model.membrane_dm_inv, model.membrane_area, model.membrane_matrix,
-            model.hinge, model.hinge_weight, model.hinge_stiffness,
+            model.bend_element, model.bend_weight, model.bend_stiffness,
         )  # fmt: skip
     )

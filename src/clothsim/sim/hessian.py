@@ -32,7 +32,7 @@ class BlockPattern:
         diagonal: Slot of each particle's diagonal block, shape (particle_count,), int64.
         spring_slot: Slots of the blocks (pp, pq, qp, qq) of each spring, shape (spring_count, 4).
         triangle_slot: Slots of block (a, b) at ``3 a + b`` of each membrane triangle, shape (T, 9).
-        hinge_slot: Slots of block (a, b) at ``4 a + b`` of each hinge, shape (hinge_count, 16).
+        bend_slot: Slots of block (a, b) at ``4 a + b`` of each hinge, shape (bend_count, 16).
         triangle_scratch: Strain gradients of each membrane triangle during assembly, shape (T, 3, 3, 3).
         triangle_rows: Rows of d F / d x of each membrane triangle during assembly, shape (T, 3, 2).
     """
@@ -42,7 +42,7 @@ class BlockPattern:
     diagonal: np.ndarray
     spring_slot: np.ndarray
     triangle_slot: np.ndarray
-    hinge_slot: np.ndarray
+    bend_slot: np.ndarray
     triangle_scratch: np.ndarray
     triangle_rows: np.ndarray
 
@@ -57,7 +57,7 @@ def block_pattern(model: Model) -> BlockPattern:
     element_sets = [
         model.springs.reshape(-1, 2),
         model.triangles if model.continuum else np.zeros((0, 3), np.int32),
-        model.hinge.reshape(-1, 4),
+        model.bend_element.reshape(-1, 4),
     ]
     keys = [np.arange(count, dtype=np.int64) * (count + 1)]
     for elements in element_sets:
@@ -80,7 +80,7 @@ def block_pattern(model: Model) -> BlockPattern:
         diagonal=np.searchsorted(unique, np.arange(count, dtype=np.int64) * (count + 1)),
         spring_slot=spring_slots[:, [0, 1, 2, 3]],
         triangle_slot=triangle_slots,
-        hinge_slot=hinge_slots,
+        bend_slot=hinge_slots,
         triangle_scratch=np.zeros((len(model.membrane_area), 3, 3, 3)),
         triangle_rows=np.zeros((len(model.membrane_area), 3, 2)),
     )
@@ -88,13 +88,11 @@ def block_pattern(model: Model) -> BlockPattern:
 
 def assemble(model: Model, pattern: BlockPattern, x: np.ndarray, values: np.ndarray) -> None:
     """Write the elastic Hessian at ``x`` [N/m] into ``values``, shape (block_count, 3, 3)."""
-    if pattern.triangle_scratch.shape[0] != len(model.membrane_area):
-        raise ValueError("the pattern was built for another model")
     _assemble_kernel(
         x, values, model.springs, model.rest_length, model.stiffness, model.spring_colours[0],
         model.spring_colours[1], pattern.spring_slot, model.triangles, model.membrane_dm_inv, model.membrane_area,
         model.membrane_matrix, model.triangle_colours[0], model.triangle_colours[1], pattern.triangle_slot,
-        model.hinge_weight, model.hinge_stiffness, model.hinge_colours[0], model.hinge_colours[1], pattern.hinge_slot,
+        model.bend_weight, model.bend_stiffness, model.bend_colours[0], model.bend_colours[1], pattern.bend_slot,
         pattern.triangle_scratch, pattern.triangle_rows,
     )  # fmt: skip
 
@@ -102,14 +100,15 @@ def assemble(model: Model, pattern: BlockPattern, x: np.ndarray, values: np.ndar
 def to_scipy(pattern: BlockPattern, values: np.ndarray) -> sp.bsr_matrix:
     """Return the assembled blocks as a SciPy BSR matrix, shape (3N, 3N)."""
     count = len(pattern.row_offset) - 1
-    return sp.bsr_matrix((values, pattern.column, pattern.row_offset), shape=(3 * count, 3 * count))
+    column = pattern.column.astype(np.int64)  # SciPy's kernels need one index dtype for indices and indptr
+    return sp.bsr_matrix((values.copy(), column, pattern.row_offset), shape=(3 * count, 3 * count))
 
 
 @njit(cache=True, parallel=True)
 def _assemble_kernel(
     x, values, springs, rest_length, stiffness, spring_order, spring_offsets, spring_slot,
     triangles, dm_inv, area, membrane_matrix, triangle_order, triangle_offsets, triangle_slot,
-    hinge_weight, hinge_stiffness, hinge_order, hinge_offsets, hinge_slot, scratch, rows,
+    bend_weight, bend_stiffness, bend_order, bend_offsets, bend_slot, scratch, rows,
 ):  # fmt: skip
     values[:] = 0.0
     # springs
@@ -139,38 +138,37 @@ def _assemble_kernel(
             e0, e1, e2 = green_strain(f0x, f0y, f0z, f1x, f1y, f1z)
             s11, s22, s12 = membrane_stress(e0, e1, e2, membrane_matrix)
             p11, p22, p12 = _tensile_part(s11, s22, s12)
-            grad = scratch[t]  # corner, strain component, axis
-            row = rows[t]
+            # strain gradients per corner, component and axis, and the rows of d F / d x, in scratch
             for corner in range(3):
                 d0, d1 = corner_row(dm_inv[t], corner)
-                row[corner, 0], row[corner, 1] = d0, d1
-                g = strain_gradient_row(f0x, f0y, f0z, f1x, f1y, f1z, d0, d1)
-                for k in range(3):
-                    for axis in range(3):
-                        grad[corner, k, axis] = g[3 * k + axis]
+                rows[t, corner, 0], rows[t, corner, 1] = d0, d1
+                g0x, g0y, g0z, g1x, g1y, g1z, g2x, g2y, g2z = strain_gradient_row(f0x, f0y, f0z, f1x, f1y, f1z, d0, d1)
+                scratch[t, corner, 0, 0], scratch[t, corner, 0, 1], scratch[t, corner, 0, 2] = g0x, g0y, g0z
+                scratch[t, corner, 1, 0], scratch[t, corner, 1, 1], scratch[t, corner, 1, 2] = g1x, g1y, g1z
+                scratch[t, corner, 2, 0], scratch[t, corner, 2, 1], scratch[t, corner, 2, 2] = g2x, g2y, g2z
             for i in range(3):
                 for j in range(3):
                     slot = triangle_slot[t, 3 * i + j]
                     geometric = area[t] * (
-                        p11 * row[i, 0] * row[j, 0] + p22 * row[i, 1] * row[j, 1]
-                        + p12 * (row[i, 0] * row[j, 1] + row[i, 1] * row[j, 0])
+                        p11 * rows[t, i, 0] * rows[t, j, 0] + p22 * rows[t, i, 1] * rows[t, j, 1]
+                        + p12 * (rows[t, i, 0] * rows[t, j, 1] + rows[t, i, 1] * rows[t, j, 0])
                     )  # fmt: skip
                     for a in range(3):
                         values[slot, a, a] += geometric
                         for b in range(3):
                             total = 0.0
                             for k in range(3):
-                                for m in range(3):
-                                    total += membrane_matrix[k, m] * grad[i, k, a] * grad[j, m, b]
+                                for n in range(3):
+                                    total += membrane_matrix[k, n] * scratch[t, i, k, a] * scratch[t, j, n, b]
                             values[slot, a, b] += area[t] * total
-    # bending hinges: constant k K K^T (x) I
-    for colour in range(hinge_offsets.shape[0] - 1):
-        for entry in prange(hinge_offsets[colour], hinge_offsets[colour + 1]):
-            h = hinge_order[entry]
+    # bending elements: constant k K K^T (x) I
+    for colour in range(bend_offsets.shape[0] - 1):
+        for entry in prange(bend_offsets[colour], bend_offsets[colour + 1]):
+            h = bend_order[entry]
             for i in range(4):
                 for j in range(4):
-                    block = hinge_stiffness[h] * hinge_weight[h, i] * hinge_weight[h, j]
-                    slot = hinge_slot[h, 4 * i + j]
+                    block = bend_stiffness[h] * bend_weight[h, i] * bend_weight[h, j]
+                    slot = bend_slot[h, 4 * i + j]
                     for a in range(3):
                         values[slot, a, a] += block
 

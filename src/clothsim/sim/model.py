@@ -8,10 +8,10 @@ import numpy.typing as npt
 from clothsim.core.types import FloatArray, IndexArray, Vec3Array, frozen
 from clothsim.geometry.colliders import ColliderBase, pack_colliders
 from clothsim.geometry.material_frame import material_coordinates, rest_shape_matrices
-from clothsim.geometry.mesh import TriangleMesh
+from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
 from clothsim.geometry.stencil import Springs
 from clothsim.geometry.topology import colour_groups, edge_quads
-from clothsim.sim.bending import hinge_angle_to_warp, hinge_weights
+from clothsim.sim.bending import fibre_elements, hinge_angle_to_warp, hinge_weights
 from clothsim.sim.forces import Force, pack_forces
 from clothsim.sim.material import Material
 
@@ -44,13 +44,14 @@ class Model:
             [1/m], shape (triangle_count, 2, 2); empty without a continuum membrane (``clothsim.sim.membrane``).
         membrane_area: Rest area of each triangle [m^2], shape (triangle_count,) or (0,).
         membrane_matrix: Voigt membrane stiffness C on (G11, G22, 2 G12) [N/m], shape (3, 3).
-        hinge: Bending hinges (v0, v1, v2, v3), edge v0-v1, shape (hinge_count, 4), int32; empty
+        bend_element: Bending elements of up to four particles: fibres and twists on a grid, hinges
+            (v0, v1, v2, v3 across edge v0-v1) on other meshes, shape (bend_count, 4), int32; empty
             without continuum bending (``clothsim.sim.bending``).
-        hinge_weight: The hinge weights K [-], shape (hinge_count, 4).
-        hinge_stiffness: ``B / (A0 + A1)`` of each hinge [N/m], shape (hinge_count,).
-        vertex_hinge_offset: CSR row starts of each particle's hinges, shape (particle_count + 1,).
-        vertex_hinge: The hinges of each particle, shape (4 hinge_count,), int32.
-        spring_colours, triangle_colours, hinge_colours: ``(order, offsets)`` graph colourings: the
+        bend_weight: The element weights K [-], shape (bend_count, 4).
+        bend_stiffness: The element constants k of ``k |sum K_i x_i|^2 / 2`` [N/m], shape (bend_count,).
+        vertex_bend_offset: CSR row starts of each particle's bending elements, shape (particle_count + 1,).
+        vertex_bend: The bending elements of each particle, each once, int32.
+        spring_colours, triangle_colours, bend_colours: ``(order, offsets)`` graph colourings: the
             elements ``order[offsets[c]:offsets[c + 1]]`` share no particle, so Gauss-Seidel solvers
             update them concurrently (``clothsim.geometry.topology.colour_groups``).
         gravity: Gravitational acceleration [m/s^2], shape (3,).
@@ -91,14 +92,14 @@ class Model:
     membrane_dm_inv: FloatArray
     membrane_area: FloatArray
     membrane_matrix: FloatArray
-    hinge: IndexArray
-    hinge_weight: FloatArray
-    hinge_stiffness: FloatArray
-    vertex_hinge_offset: IndexArray
-    vertex_hinge: IndexArray
+    bend_element: IndexArray
+    bend_weight: FloatArray
+    bend_stiffness: FloatArray
+    vertex_bend_offset: IndexArray
+    vertex_bend: IndexArray
     spring_colours: tuple[IndexArray, IndexArray]
     triangle_colours: tuple[IndexArray, IndexArray]
-    hinge_colours: tuple[IndexArray, IndexArray]
+    bend_colours: tuple[IndexArray, IndexArray]
     gravity: FloatArray
     damping: float
     colliders: tuple[ColliderBase, ...]
@@ -129,8 +130,8 @@ class Model:
         return len(self.triangles)
 
     @property
-    def hinge_count(self) -> int:
-        return len(self.hinge)
+    def bend_count(self) -> int:
+        return len(self.bend_element)
 
     @property
     def continuum(self) -> bool:
@@ -259,22 +260,26 @@ def _continuum_terms(mesh: TriangleMesh, material: Material, corner_uv) -> dict:
     corners = mesh.x[mesh.triangles]
     edges = np.stack([corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]], axis=2)  # (T, 3, 2)
     warp = edges @ dm_inv[:, :, 0:1]
-    hinge = edge_quads(mesh.triangles)
-    weight, hinge_area = hinge_weights(mesh.x, hinge)
-    hinge_warp = warp[_triangle_of_hinge(mesh.triangles, hinge), :, 0]
-    rigidity = material.bending_rigidity(hinge_angle_to_warp(mesh.x, hinge, hinge_warp))
-    offset, of_vertex = _vertex_element_csr(hinge, mesh.vertex_count)
+    if mesh.grid_resolution is not None:
+        vertex_area = lumped_vertex_area(mesh.x, mesh.triangles)
+        element, weight, stiffness = fibre_elements(mesh.grid_resolution, mesh.x, vertex_area, material.bend)
+    else:
+        element = edge_quads(mesh.triangles)
+        weight, hinge_area = hinge_weights(mesh.x, element)
+        hinge_warp = warp[_triangle_of_hinge(mesh.triangles, element), :, 0]
+        stiffness = material.bending_rigidity(hinge_angle_to_warp(mesh.x, element, hinge_warp)) / hinge_area
+    offset, of_vertex = _vertex_element_csr(element, mesh.vertex_count)
     return dict(
         membrane_dm_inv=frozen(dm_inv, np.float64),
         membrane_area=frozen(area, np.float64),
         membrane_matrix=frozen(material.membrane_matrix(), np.float64),
-        hinge=frozen(hinge, np.int32).reshape(-1, 4),
-        hinge_weight=frozen(weight, np.float64).reshape(-1, 4),
-        hinge_stiffness=frozen(rigidity / hinge_area, np.float64),
-        vertex_hinge_offset=frozen(offset, np.int32),
-        vertex_hinge=frozen(of_vertex, np.int32),
+        bend_element=frozen(element, np.int32).reshape(-1, 4),
+        bend_weight=frozen(weight, np.float64).reshape(-1, 4),
+        bend_stiffness=frozen(stiffness, np.float64),
+        vertex_bend_offset=frozen(offset, np.int32),
+        vertex_bend=frozen(of_vertex, np.int32),
         triangle_colours=_frozen_colours(mesh.triangles),
-        hinge_colours=_frozen_colours(hinge.reshape(-1, 4)),
+        bend_colours=_frozen_colours(element.reshape(-1, 4)),
     )
 
 
@@ -284,13 +289,13 @@ def _no_continuum_terms(count: int) -> dict:
         membrane_dm_inv=frozen(np.zeros((0, 2, 2)), np.float64),
         membrane_area=frozen(np.zeros(0), np.float64),
         membrane_matrix=frozen(np.zeros((3, 3)), np.float64),
-        hinge=frozen(np.zeros((0, 4)), np.int32),
-        hinge_weight=frozen(np.zeros((0, 4)), np.float64),
-        hinge_stiffness=frozen(np.zeros(0), np.float64),
-        vertex_hinge_offset=frozen(np.zeros(count + 1), np.int32),
-        vertex_hinge=frozen(np.zeros(0), np.int32),
+        bend_element=frozen(np.zeros((0, 4)), np.int32),
+        bend_weight=frozen(np.zeros((0, 4)), np.float64),
+        bend_stiffness=frozen(np.zeros(0), np.float64),
+        vertex_bend_offset=frozen(np.zeros(count + 1), np.int32),
+        vertex_bend=frozen(np.zeros(0), np.int32),
         triangle_colours=empty_colours,
-        hinge_colours=empty_colours,
+        bend_colours=empty_colours,
     )
 
 
@@ -309,12 +314,14 @@ def _triangle_of_hinge(triangles: IndexArray, hinge: IndexArray) -> IndexArray:
 
 
 def _vertex_element_csr(elements: IndexArray, count: int) -> tuple[IndexArray, IndexArray]:
-    """Return (offset, element): the elements around each vertex, for per-vertex gathers."""
-    corners = elements.ravel()
-    order = np.argsort(corners, kind="stable")
+    """Return (offset, element): the elements around each vertex, each once, for per-vertex gathers."""
+    vertex = elements.ravel().astype(np.int64)
+    element = np.repeat(np.arange(len(elements)), elements.shape[1])
+    pairs = np.unique(vertex * max(len(elements), 1) + element)  # a vertex listed twice in an element counts once
+    vertex, element = np.divmod(pairs, max(len(elements), 1))
     offset = np.zeros(count + 1, dtype=np.int64)
-    np.cumsum(np.bincount(corners, minlength=count), out=offset[1:])
-    return offset, (order // elements.shape[1])
+    np.cumsum(np.bincount(vertex, minlength=count), out=offset[1:])
+    return offset, element
 
 
 def _neighbour_csr(pairs: IndexArray, count: int) -> tuple[IndexArray, IndexArray, IndexArray]:

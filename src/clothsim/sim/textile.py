@@ -227,6 +227,60 @@ def bending_length_from_tip(length: float, x_tip: float, drop: float) -> float:
     return length / gamma_from_tip(x_tip / length, drop / length) ** (1.0 / 3.0)
 
 
+@dataclass(frozen=True)
+class CantileverMeasurement:
+    """What the cantilever test reads off a clamped strip.
+
+    Attributes:
+        free_length: Overhang L from the clamp line to the tip line, at rest [m].
+        x_tip: Horizontal distance of the tip line's centre from the clamp line's [m].
+        drop: Drop of the tip below the clamp [m].
+        chord_angle: atan(drop / x_tip) [deg].
+        gamma: The elastica parameter ``w L^3 / B`` of that chord angle [-].
+        bending_length: ``c = L / Gamma^(1/3)`` [m].
+    """
+
+    free_length: float
+    x_tip: float
+    drop: float
+    chord_angle: float
+    gamma: float
+    bending_length: float
+
+
+def measure_cantilever(
+    x: Vec3Array, x_rest: Vec3Array, pinned: IndexArray, grid_resolution: tuple[int, int], gravity: FloatArray
+) -> CantileverMeasurement:
+    """Read a cantilever test off a grid strip clamped by its first columns (i <= k) and overhanging along i.
+
+    Two pinned columns hold the slope at zero at their midline, which is therefore the clamp of the
+    discrete strip (the slope there is a centred difference: second-order accurate, where taking the
+    last pinned column would make L half a cell short); with one pinned column the clamp is that
+    column. The tip line is the column i = nx - 1; positions are averaged across the strip (over j).
+
+    Raises:
+        ValueError: If the pins are not whole leading columns, or the chord angle cannot be inverted.
+    """
+    nx, ny = grid_resolution
+    columns = np.unique(np.asarray(pinned) % nx)
+    if len(columns) == 0 or not np.array_equal(columns, np.arange(len(columns))) or len(pinned) != len(columns) * ny:
+        raise ValueError("a cantilever is clamped by whole leading columns: pin i:0-K")
+    rows = np.arange(ny) * nx
+    clamp_columns = rows[:, None] + columns[-2:]
+    tip_column = rows + nx - 1
+    clamp, tip = x[clamp_columns].mean(axis=(0, 1)), x[tip_column].mean(axis=0)
+    length = float(np.linalg.norm(x_rest[tip_column].mean(axis=0) - x_rest[clamp_columns].mean(axis=(0, 1))))
+    down = np.asarray(gravity, dtype=np.float64) / np.linalg.norm(gravity)
+    offset = tip - clamp
+    drop = float(offset @ down)
+    x_tip = float(np.linalg.norm(offset - drop * down))
+    gamma = gamma_from_tip(x_tip / length, drop / length)
+    return CantileverMeasurement(
+        free_length=length, x_tip=x_tip, drop=drop, chord_angle=math.degrees(math.atan2(drop, x_tip)),
+        gamma=gamma, bending_length=length / gamma ** (1.0 / 3.0),
+    )  # fmt: skip
+
+
 # drape shadow
 
 

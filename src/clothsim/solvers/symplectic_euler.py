@@ -48,7 +48,7 @@ class SolverSymplecticEuler:
             model.neighbour_offset, model.neighbour, model.neighbour_rest_length, model.neighbour_stiffness,
             model.triangles, model.vertex_triangle_offset, model.vertex_triangle,
             model.membrane_dm_inv, model.membrane_area, model.membrane_matrix,
-            model.hinge, model.hinge_weight, model.hinge_stiffness, model.vertex_hinge_offset, model.vertex_hinge,
+            model.bend_element, model.bend_weight, model.bend_stiffness, model.vertex_bend_offset, model.vertex_bend,
             model.force_kind, model.force_params, model.force_gusts,
             model.collider_kind, model.collider_params, model.collider_data,
             state_in.collider_pose, state_out.collider_pose, model.collider_thickness, model.collider_friction,
@@ -81,7 +81,7 @@ def symplectic_euler_kernel(
     x_in, v_in, x_out, v_out, inv_mass, gravity,
     neighbour_offset, neighbour, neighbour_rest_length, neighbour_stiffness,
     triangles, vertex_triangle_offset, vertex_triangle, membrane_dm_inv, membrane_area, membrane_matrix,
-    hinge, hinge_weight, hinge_stiffness, vertex_hinge_offset, vertex_hinge, force_kind, force_params, force_gusts,
+    bend_element, bend_weight, bend_stiffness, vertex_bend_offset, vertex_bend, force_kind, force_params, force_gusts,
     collider_kind, collider_params, collider_data, pose_in, pose_out, collider_thickness, collider_friction,
     damping, t, dt,
 ):  # fmt: skip
@@ -99,7 +99,7 @@ def symplectic_euler_kernel(
         fx, fy, fz = spring_force(p, x_in, neighbour_offset, neighbour, neighbour_rest_length, neighbour_stiffness)
         gx, gy, gz = continuum_force(
             p, x_in, triangles, vertex_triangle_offset, vertex_triangle, membrane_dm_inv, membrane_area,
-            membrane_matrix, hinge, hinge_weight, hinge_stiffness, vertex_hinge_offset, vertex_hinge,
+            membrane_matrix, bend_element, bend_weight, bend_stiffness, vertex_bend_offset, vertex_bend,
         )  # fmt: skip
         fx += gx
         fy += gy

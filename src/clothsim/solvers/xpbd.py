@@ -6,7 +6,7 @@ from typing import ClassVar
 import numpy as np
 from numba import njit, prange
 
-from clothsim.sim.bending import hinge_vector
+from clothsim.sim.bending import bend_vector
 from clothsim.sim.contacts import resolve_contact
 from clothsim.sim.elastic import corner_row
 from clothsim.sim.forces import external_force
@@ -66,10 +66,10 @@ class SolverXPBD:
             model.springs, model.rest_length, model.stiffness, model.spring_colours[0], model.spring_colours[1],
             model.membrane_dm_inv, model.membrane_area, model.membrane_matrix,
             model.triangle_colours[0], model.triangle_colours[1],
-            model.hinge, model.hinge_weight, model.hinge_stiffness, model.hinge_colours[0], model.hinge_colours[1],
+            model.bend_element, model.bend_weight, model.bend_stiffness, model.bend_colours[0], model.bend_colours[1],
             model.collider_kind, model.collider_params, model.collider_data,
             state_in.collider_pose, state_out.collider_pose, model.collider_thickness, model.collider_friction,
-            work["spring_lambda"], work["triangle_lambda"], work["hinge_lambda"], work["residual"],
+            work["spring_lambda"], work["triangle_lambda"], work["bend_lambda"], work["residual"],
             model.damping, state_in.t, dt, self.iterations,
         )  # fmt: skip
         work["last_residual"] = float(work["residual"].max()) if work["residual"].size else 0.0
@@ -91,7 +91,7 @@ class SolverXPBD:
                 model=model,
                 spring_lambda=np.zeros(model.spring_count),
                 triangle_lambda=np.zeros((len(model.membrane_area), 3)),
-                hinge_lambda=np.zeros((model.hinge_count, 3)),
+                bend_lambda=np.zeros((model.bend_count, 3)),
                 residual=np.zeros(model.spring_count + len(model.membrane_area)),
                 last_residual=0.0,
             )
@@ -103,9 +103,9 @@ def xpbd_step(
     x_in, v_in, x_out, v_out, inv_mass, gravity, triangles, vertex_triangle_offset, vertex_triangle,
     force_kind, force_params, force_gusts, springs, rest_length, stiffness, spring_order, spring_offsets,
     membrane_dm_inv, membrane_area, membrane_matrix, triangle_order, triangle_offsets,
-    hinge, hinge_weight, hinge_stiffness, hinge_order, hinge_offsets,
+    bend_element, bend_weight, bend_stiffness, bend_order, bend_offsets,
     collider_kind, collider_params, collider_data, pose_in, pose_out, collider_thickness, collider_friction,
-    spring_lambda, triangle_lambda, hinge_lambda, residual, damping, t, dt, iterations,
+    spring_lambda, triangle_lambda, bend_lambda, residual, damping, t, dt, iterations,
 ):  # fmt: skip
     """Advance every particle one XPBD step (see SolverXPBD)."""
     # predict
@@ -124,9 +124,10 @@ def xpbd_step(
         x_out[p, 0] = x_in[p, 0] + dt * (v_in[p, 0] + dt * (gravity[0] + w * fx))
         x_out[p, 1] = x_in[p, 1] + dt * (v_in[p, 1] + dt * (gravity[1] + w * fy))
         x_out[p, 2] = x_in[p, 2] + dt * (v_in[p, 2] + dt * (gravity[2] + w * fz))
+    # multipliers start from zero every step (small steps)
     spring_lambda[:] = 0.0
     triangle_lambda[:] = 0.0
-    hinge_lambda[:] = 0.0
+    bend_lambda[:] = 0.0
     dt2 = dt * dt
     # constraints, colour by colour
     for iteration in range(iterations):
@@ -145,10 +146,10 @@ def xpbd_step(
                                       membrane_matrix, dt2, triangle_lambda)  # fmt: skip
                 if last:
                     residual[springs.shape[0] + tri] = r
-        for colour in range(hinge_offsets.shape[0] - 1):
-            for entry in prange(hinge_offsets[colour], hinge_offsets[colour + 1]):
-                h = hinge_order[entry]
-                _project_hinge(x_out, inv_mass, hinge[h], hinge_weight[h], dt2 * hinge_stiffness[h], hinge_lambda, h)
+        for colour in range(bend_offsets.shape[0] - 1):
+            for entry in prange(bend_offsets[colour], bend_offsets[colour + 1]):
+                h = bend_order[entry]
+                _project_bend(x_out, inv_mass, bend_element[h], bend_weight[h], dt2 * bend_stiffness[h], bend_lambda, h)
     # velocity, then contact
     damp = 1.0 / (1.0 + damping * dt)
     for p in prange(x_in.shape[0]):
@@ -251,7 +252,7 @@ def _project_triangle(x, inv_mass, triangles, tri, dm_inv, area, membrane_matrix
 
 
 @njit(cache=True, inline="always")
-def _project_hinge(x, inv_mass, quad, weight, stiffness_dt2, hinge_lambda, h):
+def _project_bend(x, inv_mass, quad, weight, stiffness_dt2, bend_lambda, h):
     """C = sum_i K_i x_i [m]; J W J^T = sum_i w_i K_i^2, a scalar times the identity."""
     if stiffness_dt2 == 0.0:
         return
@@ -260,14 +261,14 @@ def _project_hinge(x, inv_mass, quad, weight, stiffness_dt2, hinge_lambda, h):
         denominator += inv_mass[quad[corner]] * weight[corner] * weight[corner]
     if denominator == 0.0:
         return
-    cx, cy, cz = hinge_vector(x, quad, weight)
+    cx, cy, cz = bend_vector(x, quad, weight)
     denominator = stiffness_dt2 * denominator + 1.0
-    dlx = -(stiffness_dt2 * cx + hinge_lambda[h, 0]) / denominator
-    dly = -(stiffness_dt2 * cy + hinge_lambda[h, 1]) / denominator
-    dlz = -(stiffness_dt2 * cz + hinge_lambda[h, 2]) / denominator
-    hinge_lambda[h, 0] += dlx
-    hinge_lambda[h, 1] += dly
-    hinge_lambda[h, 2] += dlz
+    dlx = -(stiffness_dt2 * cx + bend_lambda[h, 0]) / denominator
+    dly = -(stiffness_dt2 * cy + bend_lambda[h, 1]) / denominator
+    dlz = -(stiffness_dt2 * cz + bend_lambda[h, 2]) / denominator
+    bend_lambda[h, 0] += dlx
+    bend_lambda[h, 1] += dly
+    bend_lambda[h, 2] += dlz
     for corner in range(4):
         p = quad[corner]
         scale = inv_mass[p] * weight[corner]
