@@ -1,6 +1,7 @@
 """The composition root: scene -> model and solver -> frames -> files."""
 
 import contextlib
+import dataclasses
 import os
 import platform
 import signal
@@ -20,6 +21,7 @@ from clothsim.core.linalg import quaternion_from_matrix
 from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
 from clothsim.geometry.pins import select_pinned
 from clothsim.geometry.stencil import SpringClass, Springs, grid_springs
+from clothsim.geometry.topology import mesh_edges
 from clothsim.io.atomic import write_json
 from clothsim.io.checkpoint import read_checkpoint, scene_digest, write_checkpoint
 from clothsim.io.images import write_gif, write_mp4, write_png
@@ -29,12 +31,13 @@ from clothsim.io.schema import Scene
 from clothsim.io.trajectory import read_trajectory, write_trajectory
 from clothsim.io.writers import WRITERS
 from clothsim.render.preview import render_frames
-from clothsim.sim.diagnostics import diagnose
+from clothsim.sim.diagnostics import diagnose, largest_edge_strain
 from clothsim.sim.material import Material, spring_stiffness
 from clothsim.sim.model import Model, build_model
 from clothsim.sim.recording import Animation, Trajectory, shapes_of
 from clothsim.sim.simulate import simulate
 from clothsim.sim.state import State, initial_state
+from clothsim.sim.textile import measure_cantilever, measure_drape
 from clothsim.solvers import Solver, make_solver
 
 
@@ -169,6 +172,7 @@ def run_scene(
     for warning in warnings:
         log(f"warning: {warning}")
     recording = _Recording(sim, scene)
+    metrics = _FrameMetrics(model, solver)
     if resume:
         recording.resume(out)
     compile_seconds = _warm_up(sim)
@@ -190,6 +194,7 @@ def run_scene(
                     status, failure = "diverged", SimulationError(message)
                     break
                 recording.add(state)
+                metrics.add(state)
                 if bar is not None:
                     rate = (frame - first) * sim.substeps / (time.perf_counter() - start)
                     bar.set_postfix_str(f"{rate:,.0f} steps/s", refresh=False)
@@ -221,7 +226,10 @@ def run_scene(
         out_dir=out, frames=recording.frame, steps=steps, wall_seconds=wall,
         steps_per_second=steps / wall if wall > 0 else 0.0, warnings=warnings, resumed_from=first,
     )  # fmt: skip
-    write_json(out / "run.json", _report(scene, sim, result, status, compile_seconds, failure))
+    report = _report(scene, sim, result, status, compile_seconds, failure)
+    report["per_frame"] = metrics.report(first)
+    report["measurements"] = _measurements(scene, model, recording.state.x) if status == "completed" else []
+    write_json(out / "run.json", report)
     if failure is not None:
         raise failure
     return result
@@ -284,6 +292,55 @@ def write_pathtraced(
         name = "preview_high.png" if frames is None else f"preview_high_{frame:04d}.png"
         written.append(write_png(Path(out_dir) / name, image))
     return written
+
+
+class _FrameMetrics:
+    """What each frame of this run ends with: the solver's residual and the cloth's largest strain."""
+
+    def __init__(self, model: Model, solver: Solver) -> None:
+        self.model, self.solver = model, solver
+        self.edges = mesh_edges(model.triangles)
+        self.rest_length = np.linalg.norm(model.x_rest[self.edges[:, 1]] - model.x_rest[self.edges[:, 0]], axis=1)
+        self.residual: list[float] = []
+        self.strain: list[float] = []
+
+    def add(self, state: State) -> None:
+        if hasattr(self.solver, "residual"):
+            self.residual.append(self.solver.residual(self.model))
+        self.strain.append(largest_edge_strain(state.x, self.edges, self.rest_length))
+
+    def report(self, first_frame: int) -> dict:
+        """Return the series for run.json, from frame ``first_frame + 1`` on."""
+        series = {"first_frame": first_frame + 1, "largest_strain": self.strain}
+        if hasattr(self.solver, "residual"):
+            series["residual"] = self.residual
+        return series
+
+
+def _measurements(scene: Scene, model: Model, x: np.ndarray) -> list[dict]:
+    """Return the textile-lab readings the scene asks for, of positions ``x`` [m]."""
+    readings = []
+    for section in scene.measurements:
+        try:
+            if section.type == "cantilever":
+                if model.grid_resolution is None:
+                    raise ValueError("the cantilever reading needs a grid strip")
+                reading = measure_cantilever(x, model.x_rest, model.pinned, model.grid_resolution, model.gravity)
+                values = dataclasses.asdict(reading)
+                if model.material is not None:
+                    values["material_bending_length"] = model.material.bending_length("warp")
+            else:
+                radius = scene.cloth.radius if scene.cloth.shape == "disc" else None
+                if radius is None:
+                    raise ValueError("the drape reading needs a disc cloth")
+                center = model.x_rest.mean(axis=0)[:2]
+                drape = measure_drape(x, model.triangles, support_radius=section.support_radius,
+                                      specimen_radius=radius, center_xy=tuple(center))  # fmt: skip
+                values = dataclasses.asdict(drape)
+            readings.append({"type": section.type, **values})
+        except ValueError as error:
+            readings.append({"type": section.type, "error": str(error)})
+    return readings
 
 
 class _Recording:
@@ -355,9 +412,15 @@ def check_memory(scene: Scene, *, force: bool = False) -> None:
     The estimate counts the recorded frames (float32 positions, and their copy while writing), the
     model (particle and spring arrays, both CSR directions) and the solver's two state buffers.
     """
-    nx, ny = scene.cloth.resolution
-    particles, frames = nx * ny, scene.output.frames + 1
-    springs = particles * SPRINGS_PER_PARTICLE[scene.cloth.neighbourhood]
+    cloth = scene.cloth
+    if cloth.mesh is not None:
+        return  # a mesh file's cloth is as large as the file, which has been read by then anyway
+    if cloth.shape == "disc":
+        particles = 1 + 3 * cloth.disc_rings * (cloth.disc_rings + 1)
+    else:
+        particles = cloth.grid_resolution[0] * cloth.grid_resolution[1]
+    frames = scene.output.frames + 1
+    springs = particles * SPRINGS_PER_PARTICLE[cloth.neighbourhood]  # or, for a continuum, its elements
     needed = (
         frames * particles * 3 * 4 * 2
         + frames * len(scene.colliders) * 7 * 8

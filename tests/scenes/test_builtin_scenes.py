@@ -14,8 +14,24 @@ THICKNESS = 0.002  # m, the scenes' contact offset
 SETTLED = 0.05  # J: kinetic energy below which a drape has come to rest
 
 
+# the classic scenes are tuned spring networks: every dynamic solver runs them as such, backward Euler
+# with the larger steps it is made for
+OVERRIDES = {"implicit_euler": ["solver.substeps=4"]}
+SPRING_SCENES = {"sphere", "table", "round_table", "torus", "cylinder_torus", "flag", "curtain", "mesh", "hanging"}
+# the textile-lab scenes measure a real fabric's continuum: the physical solvers, each converged
+TEXTILE_SOLVERS = {
+    "cantilever": {"implicit_euler": [], "xpbd": ["solver.substeps=20", "solver.iterations=40"]},
+}
+
+
 def run(scene_name, solver):
-    sim = build_simulation(load_scene(scene_name, [f"solver.name={solver}"]))
+    if scene_name in TEXTILE_SOLVERS:
+        overrides = [f"solver.name={solver}", *TEXTILE_SOLVERS[scene_name][solver]]
+    else:
+        overrides = [f"solver.name={solver}", *OVERRIDES.get(solver, [])]
+    if scene_name in SPRING_SCENES:
+        overrides.append('cloth.model="springs"')
+    sim = build_simulation(load_scene(scene_name, overrides))
     frames = list(simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
                            frame_count=sim.frame_count))  # fmt: skip
     for frame in frames:
@@ -111,6 +127,14 @@ def check_mesh(model, frames):
     assert kinetic_energy(model, frames[-1]) < SETTLED
 
 
+def check_cantilever(model, frames):
+    from clothsim.sim.textile import measure_cantilever
+
+    reading = measure_cantilever(frames[-1].x, model.x_rest, model.pinned, model.grid_resolution, model.gravity)
+    assert reading.bending_length == pytest.approx(model.material.bending_length("warp"), rel=0.03)
+    assert kinetic_energy(model, frames[-1]) < 1e-8  # J: at rest, read like the lab
+
+
 CHECKS = {name: globals()[f"check_{name}"] for name in builtin_scenes() if f"check_{name}" in globals()}
 
 
@@ -119,8 +143,10 @@ def test_every_builtin_scene_has_checks():
     assert not missing, f"add check_<name> for {sorted(missing)}"
 
 
-@pytest.mark.parametrize("solver", DYNAMIC)
-@pytest.mark.parametrize("scene_name", sorted(CHECKS))
+CASES = [(name, solver) for name in sorted(CHECKS) for solver in TEXTILE_SOLVERS.get(name, DYNAMIC)]
+
+
+@pytest.mark.parametrize(("scene_name", "solver"), CASES)
 def test_scene(scene_name, solver):
     model, frames = run(scene_name, solver)
     CHECKS[scene_name](model, frames)

@@ -51,6 +51,7 @@ def cloth_from_scene(scene: Scene) -> tuple[TriangleMesh, np.ndarray | None]:
         return build_disc(cloth.radius, cloth.disc_rings, center=center, rotation=cloth.rotation), None
     return build_grid(cloth.grid_resolution, cloth.size, center=center, rotation=cloth.rotation), None
 
+
 _MOTION_KEYS = {"type", "velocity", "angular_velocity", "keyframes"}
 
 

@@ -44,8 +44,9 @@ class ClothSection(Section):
         "grid", description="Cloth builder: a rectangular particle grid, or a disc with an isotropic triangulation"
     )
     mesh: str | None = Field(
-        None, description="Cloth from a mesh file (OBJ, STL, PLY; relative to the scene file) instead of a builder; "
-        "its texture u gives the warp"
+        None,
+        description="Cloth from a mesh file (OBJ, STL, PLY; relative to the scene file) instead of a builder; "
+        "its texture u gives the warp",
     )
     resolution: int | Annotated[
         tuple[Annotated[int, Field(ge=2)], Annotated[int, Field(ge=2)]], BeforeValidator(_as_tuple)
@@ -57,13 +58,15 @@ class ClothSection(Section):
     radius: Positive = Field(0.15, description="disc only: radius [m]")
     scale: Positive = Field(1.0, description="mesh only: scale of the file's vertices to metres [-]")
     center: Vec3 | None = Field(
-        None, description="Where the builder's centre (or the mesh file's origin) goes, default [0, 0, 1] for "
-        "builders and [0, 0, 0] for a mesh [m]"
+        None,
+        description="Where the builder's centre (or the mesh file's origin) goes, default [0, 0, 1] for "
+        "builders and [0, 0, 0] for a mesh [m]",
     )
     rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about x, then y, then z [deg]")
     model: Literal["springs", "continuum"] | None = Field(
-        None, description="Elastic model: a spring network, or continuum membrane and bending; default continuum "
-        "for xpbd and implicit_euler, springs for relaxation and symplectic_euler"
+        None,
+        description="Elastic model: a spring network, or continuum membrane and bending; default continuum "
+        "for xpbd and implicit_euler, springs for relaxation and symplectic_euler",
     )
     neighbourhood: Annotated[Literal[4, 8, 24], BeforeValidator(_integer)] = Field(
         24, description=f"Spring stencil of a grid, one of {NEIGHBOURHOODS} (springs model)"
@@ -106,15 +109,18 @@ class SpringsSection(Section):
 
 class MaterialSection(Section):
     preset: str | None = Field(
-        None, description="A measured fabric or alias (`clothsim presets`); keys given here override it; "
-        "without one, unspecified keys come from `cotton`"
+        None,
+        description="A measured fabric or alias (`clothsim presets`); keys given here override it; "
+        "without one, unspecified keys come from `cotton`",
     )
     density: float | None = Field(None, gt=0, description="Areal density [kg/m^2]")
     stretch: WarpWeft | None = Field(
         None, description="Uniaxial tensile stiffness E*h, one value or [warp, weft] [N/m]"
     )
     shear: NonNegative | None = Field(None, description="In-plane shear stiffness G*h [N/m]")
-    poisson: float | None = Field(None, ge=-0.99, le=0.99, description="Poisson ratio nu_12: weft contraction per warp strain [-]")
+    poisson: float | None = Field(
+        None, ge=-0.99, le=0.99, description="Poisson ratio nu_12: weft contraction per warp strain [-]"
+    )
     bend: WarpWeft | None = Field(None, description="Bending rigidity, one value or [warp, weft] [N*m]")
     damping: float | None = Field(None, ge=0, description="Mass-proportional air damping, default 0.5 [1/s]")
     springs: SpringsSection | None = Field(
@@ -135,9 +141,9 @@ class SolverSection(Section):
     name: str = Field(DEFAULT_SOLVER, description=f"Solver: {', '.join(SOLVERS)}")
     substeps: int = Field(40, ge=1, description="Steps per frame")
     iterations: int = Field(1, ge=1, description="xpbd only: Gauss-Seidel sweeps per step")
-    newton_iterations: int = Field(8, ge=1, description="implicit_euler only: most Newton iterations per step")
+    newton_iterations: int = Field(30, ge=1, description="implicit_euler only: most Newton iterations per step")
     tolerance: float = Field(
-        1e-6, gt=0, description="implicit_euler only: Newton stops at |gradient| below this fraction of the weight [-]"
+        1e-5, gt=0, description="implicit_euler only: Newton stops at |gradient| below this fraction of the weight [-]"
     )
     gravity_step: float = Field(0.0002, gt=0, description="relaxation only: fall per step [m/step]")
     small_amount: float = Field(0.004, gt=0, description="relaxation only: move per unit strain [m/step]")
@@ -277,6 +283,19 @@ class DragSection(Section):
 
 ForceSection = Annotated[WindSection | DragSection, Field(discriminator="type")]
 
+
+class CantileverMeasureSection(Section):
+    type: Literal["cantilever"]
+
+
+class DrapeMeasureSection(Section):
+    type: Literal["drape"]
+    support_radius: Positive = Field(0.09, description="Radius of the drape tester's support disc [m]")
+
+
+MeasureSection = Annotated[CantileverMeasureSection | DrapeMeasureSection, Field(discriminator="type")]
+
+
 OutputFormat = Literal["npz", "obj", "usd", "usda", "usdz", "glb", "abc", "pc2", "mdd", "png", "mp4", "gif"]
 
 
@@ -303,4 +322,9 @@ class Scene(Section):
     solver: SolverSection = SolverSection()
     colliders: list[ColliderSection] = Field([], description="Colliders, resolved in this order")
     forces: list[ForceSection] = Field([], description="External forces: wind, drag")
+    measurements: list[MeasureSection] = Field(
+        [],
+        description="Textile-lab readings of the last frame written to run.json: cantilever (a grid strip "
+        "clamped by pinned leading columns: bending length), drape (a disc: Cusick drape coefficient and folds)",
+    )
     output: OutputSection = OutputSection()

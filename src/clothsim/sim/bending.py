@@ -21,8 +21,9 @@ hinge (so a flat cloth, and any rigid motion of it, stores nothing) and ``k = B 
 with the hinge's triangle areas A0, A1 and bending rigidity B [N*m]. For a surface bent
 isometrically with curvature kappa the sum over hinges converges to ``B kappa^2 / 2`` per unit area
 as the mesh is refined (checked on right-triangle grids and equilateral meshes, along both axes:
-tests/sim/test_bending.py; the paper's weight 3/(A0 + A1) belongs to its own scaling of K). Bergou, Wardetzky, Harmon, Zorin, Grinspun 2006, "A quadratic bending model
-for inextensible surfaces" (SGP), and Wardetzky et al. 2007, "Discrete quadratic curvature energies".
+tests/sim/test_bending.py; the paper's weight 3/(A0 + A1) belongs to its own scaling of K).
+Bergou, Wardetzky, Harmon, Zorin, Grinspun 2006, "A quadratic bending model for inextensible
+surfaces" (SGP), and Wardetzky et al. 2007, "Discrete quadratic curvature energies".
 
 The energy is quadratic in x with a constant Hessian ``k K K^T`` (x) I3: linear forces, exact
 momentum conservation, and a constant matrix for implicit solvers. Cloth is woven flat, so the rest
@@ -120,7 +121,7 @@ def fibre_elements(
 
 @njit(cache=True, inline="always")
 def bend_vector(x, quad, weight):
-    """Return ``sum_i K_i x_i`` of one bending element [m]: zero when flat (for a hinge, ``|e| theta`` for a small fold theta)."""
+    """Return ``sum_i K_i x_i`` of one bending element [m]: zero when flat; ``|e| theta`` for a hinge folded by theta."""
     cx = 0.0
     cy = 0.0
     cz = 0.0

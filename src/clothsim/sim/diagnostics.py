@@ -42,3 +42,11 @@ def diagnose(model: Model, state: State) -> str | None:
                 f"length from particle {int(model.springs[spring, 1])} (> {RUNAWAY_STRAIN:g})"
             )
     return None
+
+
+def largest_edge_strain(x: np.ndarray, edges: np.ndarray, rest_length: np.ndarray) -> float:
+    """Return the largest ``|L / L0 - 1|`` over the mesh edges (p, q) [-]: the strain gauge of every model."""
+    if len(edges) == 0:
+        return 0.0
+    d = x[edges[:, 1]] - x[edges[:, 0]]
+    return float(np.max(np.abs(np.sqrt(np.einsum("ij,ij->i", d, d)) / rest_length - 1.0)))

@@ -15,7 +15,7 @@ from clothsim.sim.springs import spring_force
 
 @njit(cache=True, inline="always")
 def corner_row(dm_inv, corner):
-    """Return the row ``(d0, d1)`` of d F / d x_corner: rows of ``dm_inv`` for corners 1 and 2, minus their sum for 0."""
+    """Return the row ``(d0, d1)`` of d F / d x_corner: a row of ``dm_inv`` for corners 1, 2; minus their sum for 0."""
     if corner == 1:
         return dm_inv[0, 0], dm_inv[0, 1]
     if corner == 2:
@@ -124,8 +124,16 @@ def elastic_energy(model: Model, x: np.ndarray) -> float:
     """Return the elastic energy of positions ``x`` [J]: springs, membrane and bending."""
     return float(
         _elastic_energy_kernel(
-            x, model.springs, model.rest_length, model.stiffness, model.triangles,
-            model.membrane_dm_inv, model.membrane_area, model.membrane_matrix,
-            model.bend_element, model.bend_weight, model.bend_stiffness,
+            x,
+            model.springs,
+            model.rest_length,
+            model.stiffness,
+            model.triangles,
+            model.membrane_dm_inv,
+            model.membrane_area,
+            model.membrane_matrix,
+            model.bend_element,
+            model.bend_weight,
+            model.bend_stiffness,
         )  # fmt: skip
     )

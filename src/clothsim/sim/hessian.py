@@ -1,8 +1,9 @@
 """The elastic Hessian as a 3 x 3 block sparse matrix (BSR), assembled without allocation.
 
 The block pattern (one block per pair of particles that share an element, and every diagonal block)
-is built once per Model; each element knows the slots of its blocks, so assembly is a parallel loop
-over colour groups (elements of one colour share no particle, hence write disjoint block rows).
+is built once per Model; each element knows the slots of its blocks. Assembly runs colour group by
+colour group (elements of one colour share no particle, hence write disjoint block rows) in one
+thread: a parallel region per colour cost more than the work on cloths of a few thousand particles.
 
 Every contribution is positive semi-definite, so that Newton directions descend and conjugate
 gradients apply: springs ``k (n n^T + max(0, 1 - L0/L) (I - n n^T))``; membrane triangles the
@@ -15,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-from numba import njit, prange
+from numba import njit
 
 from clothsim.sim.elastic import corner_row
 from clothsim.sim.membrane import deformation_gradient, green_strain, membrane_stress, strain_gradient_row
@@ -104,7 +105,7 @@ def to_scipy(pattern: BlockPattern, values: np.ndarray) -> sp.bsr_matrix:
     return sp.bsr_matrix((values.copy(), column, pattern.row_offset), shape=(3 * count, 3 * count))
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True)
 def _assemble_kernel(
     x, values, springs, rest_length, stiffness, spring_order, spring_offsets, spring_slot,
     triangles, dm_inv, area, membrane_matrix, triangle_order, triangle_offsets, triangle_slot,
@@ -113,7 +114,7 @@ def _assemble_kernel(
     values[:] = 0.0
     # springs
     for colour in range(spring_offsets.shape[0] - 1):
-        for entry in prange(spring_offsets[colour], spring_offsets[colour + 1]):
+        for entry in range(spring_offsets[colour], spring_offsets[colour + 1]):
             s = spring_order[entry]
             p, q = springs[s, 0], springs[s, 1]
             length = np.sqrt((x[q, 0] - x[p, 0]) ** 2 + (x[q, 1] - x[p, 1]) ** 2 + (x[q, 2] - x[p, 2]) ** 2)
@@ -130,7 +131,7 @@ def _assemble_kernel(
                     values[spring_slot[s, 3], a, b] += block
     # membrane triangles: Gauss-Newton plus the tensile geometric term
     for colour in range(triangle_offsets.shape[0] - 1):
-        for entry in prange(triangle_offsets[colour], triangle_offsets[colour + 1]):
+        for entry in range(triangle_offsets[colour], triangle_offsets[colour + 1]):
             t = triangle_order[entry]
             f0x, f0y, f0z, f1x, f1y, f1z = deformation_gradient(
                 x, triangles[t, 0], triangles[t, 1], triangles[t, 2], dm_inv[t]
@@ -163,7 +164,7 @@ def _assemble_kernel(
                             values[slot, a, b] += area[t] * total
     # bending elements: constant k K K^T (x) I
     for colour in range(bend_offsets.shape[0] - 1):
-        for entry in prange(bend_offsets[colour], bend_offsets[colour + 1]):
+        for entry in range(bend_offsets[colour], bend_offsets[colour + 1]):
             h = bend_order[entry]
             for i in range(4):
                 for j in range(4):
@@ -193,10 +194,10 @@ def _tensile_part(s11, s22, s12):
     return high * ux * ux / norm, high * uy * uy / norm, high * ux * uy / norm
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, inline="always")
 def block_multiply(row_offset, column, values, vector, out):
     """``out = A vector`` for the block CSR matrix A, both vectors of shape (N, 3)."""
-    for i in prange(row_offset.shape[0] - 1):
+    for i in range(row_offset.shape[0] - 1):
         ox = oy = oz = 0.0
         for slot in range(row_offset[i], row_offset[i + 1]):
             j = column[slot]
