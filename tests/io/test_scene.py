@@ -38,7 +38,7 @@ def test_defaults_fill_a_minimal_file_and_the_name_comes_from_the_file(tmp_path)
     scene = load_scene(write(tmp_path, "[cloth]\nresolution = [4, 5]\n"))
     assert scene.name == "my_scene"
     assert scene.gravity == (0.0, 0.0, -9.81)
-    assert scene.cloth.resolution == (4, 5) and scene.solver.name == "symplectic_euler"
+    assert scene.cloth.resolution == (4, 5) and scene.solver.name == "xpbd"
 
 
 def test_resolved_toml_round_trips():
@@ -67,7 +67,7 @@ def test_overrides_parse_toml_values_and_index_lists():
         (["cloth.resolutoin=[3, 3]"], "cloth.resolutoin: unknown key; did you mean 'resolution'?"),
         (["colliders[0].radius=-1"], "colliders[0].radius: -1 must be > 0 [m]"),
         (["colliders[1].nromal=[0, 0, 1]"], "colliders[1].nromal: unknown key; did you mean 'normal'?"),
-        (["solver.name=rk4"], "solver.name: 'rk4' must be one of relaxation, symplectic_euler"),
+        (["solver.name=rk4"], "solver.name: 'rk4' must be one of implicit_euler, relaxation, symplectic_euler, xpbd"),
         (["cloth.neighbourhood=12"], "cloth.neighbourhood: 12 input should be 4, 8 or 24"),
         (["gravity=[0, 0, nan]"], "gravity[2]: nan must be a finite number"),
         (["colliders[5].radius=1"], "colliders[5] does not exist (colliders has 2 entries)"),

@@ -20,6 +20,7 @@ from clothsim.sim.state import initial_state
 from clothsim.solvers import SOLVERS, make_solver
 
 ALL = sorted(SOLVERS)
+DYNAMIC = sorted(name for name, solver in SOLVERS.items() if solver.dynamic)
 GRAVITY = np.array([0.3, -0.2, -9.81])
 
 
@@ -33,7 +34,17 @@ def free_fall_relaxation(x0, v0, gravity, dt, steps):
     return x0 + steps * make_solver("relaxation").gravity_step * gravity / np.linalg.norm(gravity)
 
 
-FREE_FALL = {"symplectic_euler": free_fall_dynamic, "relaxation": free_fall_relaxation}
+# xpbd predicts and differences positions exactly as symplectic Euler steps; backward Euler with no
+# elastic force takes the same step (v' = v + dt g, x' = x + dt v')
+FREE_FALL = {
+    "symplectic_euler": free_fall_dynamic,
+    "xpbd": free_fall_dynamic,
+    "implicit_euler": free_fall_dynamic,
+    "relaxation": free_fall_relaxation,
+}
+# xpbd and backward Euler take velocities from position differences, (x' - x) / dt, whose round-off
+# (eps |x| / dt per step) adds up to a few 1e-12 m over these 250 steps
+FREE_FALL_TOLERANCE = {"xpbd": 1e-10, "implicit_euler": 1e-10}
 
 
 def run_steps(model, solver, state, dt, steps):
@@ -50,7 +61,7 @@ def test_free_fall(name):
     dt, steps = 1e-3, 250
     end = run_steps(model, make_solver(name), state, dt, steps)
     expected = FREE_FALL[name](model.x_rest, v0, GRAVITY, dt, steps)
-    np.testing.assert_allclose(end.x, expected, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(end.x, expected, rtol=0, atol=FREE_FALL_TOLERANCE.get(name, 1e-12))
 
 
 @pytest.mark.parametrize("name", ALL)
@@ -128,3 +139,31 @@ def test_rest_state_and_its_rigid_motions_feel_no_elastic_force(name):
     for x0 in (model.x_rest, rotated):
         end = run_steps(model, make_solver(name), initial_state(model, x=x0), 1e-3, 200)
         np.testing.assert_allclose(end.x, x0, rtol=0, atol=1e-12)
+
+
+def continuum_disc(**model_args):
+    """A 30 cm disc of continuum cloth (membrane and hinges) above a sphere."""
+    from clothsim.geometry.disc import build_disc
+    from clothsim.geometry.mesh import lumped_vertex_area
+    from clothsim.run import NO_SPRINGS
+    from clothsim.sim.material import Material
+    from clothsim.sim.model import build_model
+
+    mesh = build_disc(0.3, 6, center=(0.05, 0.0, 0.62))
+    material = Material(density=0.2, stretch=(300.0, 500.0), shear=40.0, poisson=0.2, bend=(1e-4, 2e-4))
+    return build_model(mesh, NO_SPRINGS, stiffness=0.0, mass=0.2 * lumped_vertex_area(mesh.x, mesh.triangles),
+                       gravity=GRAVITY, material=material, continuum=True, **model_args)  # fmt: skip
+
+
+@pytest.mark.parametrize("name", DYNAMIC)
+def test_continuum_cloth_keeps_its_pins_stays_out_and_repeats(name):
+    sphere = ColliderSphere(center=(0.0, 0.0, 0.3), radius=0.3, thickness=0.002, friction=0.4)
+    model = continuum_disc(colliders=(sphere,), pinned=[1])
+    dt, steps = 2e-4, 500  # below symplectic Euler's limit for this mesh and material
+    first = run_steps(model, make_solver(name), initial_state(model), dt, steps)
+    again = run_steps(model, make_solver(name), initial_state(model), dt, steps)
+    assert np.array_equal(first.x, again.x)
+    assert np.array_equal(first.x[1], model.x_rest[1])
+    phi, _ = sphere.signed_distance(first.x, t=first.t)
+    assert phi.min() >= sphere.thickness - 1e-9
+    assert first.x[:, 2].min() < 0.58  # it fell onto the sphere and bends over it

@@ -7,7 +7,8 @@ from pydantic import BaseModel
 from pydantic.fields import FieldInfo
 from pydantic_core import PydanticUndefined
 
-from clothsim.io.schema import ColliderBase, ColliderSection, ForceSection, KeyframeSection, Scene
+from clothsim.io.fabrics import FABRIC_ALIASES, measured_fabrics
+from clothsim.io.schema import ColliderBase, ColliderSection, ForceSection, KeyframeSection, MeasureSection, Scene
 
 _NAMES = {float: "number", int: "integer", str: "string", bool: "boolean"}
 _BOUNDS = ((Gt, "gt", ">"), (Ge, "ge", ">="), (Lt, "lt", "<"), (Le, "le", "<="))
@@ -33,6 +34,9 @@ def scene_reference() -> str:
     common = set(ColliderBase.model_fields)
     for member in _members(ColliderSection):
         lines += _table(f'[[colliders]] type = "{_tag(member)}"', member, "colliders[k].", skip=common)
+    for member in _members(MeasureSection):
+        lines += _table(f'[[measurements]] type = "{_tag(member)}"', member, "measurements[k].")
+    lines += _presets()
     for member in _members(ForceSection):
         lines += _table(f'[[forces]] type = "{_tag(member)}"', member, "forces[k].")
         for name, field in member.model_fields.items():
@@ -45,15 +49,29 @@ def scene_reference() -> str:
 def _nested(title: str, model: type[BaseModel], prefix: str) -> list[str]:
     lines = _table(title, model, prefix)
     for name, field in model.model_fields.items():
-        if _is_section(field.annotation):
-            lines += _nested(f"[{prefix}{name}]", field.annotation, f"{prefix}{name}.")
+        section = field.annotation if _is_section(field.annotation) else _optional_section(field.annotation)
+        if section is not None:
+            lines += _nested(f"[{prefix}{name}]", section, f"{prefix}{name}.")
     return lines
+
+
+def _presets() -> list[str]:
+    rows = ["## Material presets", "", "`material.preset` takes a measured fabric (Wang, O'Brien, Ramamoorthi 2011) "
+            "or a plain word for one.", "", "| preset | density [kg/m^2] | bending length warp / weft [mm] | "
+            "stands for |", "|---|---|---|---|"]  # fmt: skip
+    fabrics = measured_fabrics()
+    for name, fabric in fabrics.items():
+        lengths = f"{fabric.bending_length('warp') * 1e3:.1f} / {fabric.bending_length('weft') * 1e3:.1f}"
+        rows.append(f"| `{name}` | {fabric.density:g} | {lengths} | measured |")
+    for alias in FABRIC_ALIASES:
+        rows.append(f"| `{alias.name}` | | | `{alias.fabric}`: {alias.reason} |")
+    return rows + [""]
 
 
 def _table(title: str, model: type[BaseModel], prefix: str, *, skip: set[str] = frozenset()) -> list[str]:
     rows = [f"## {title}", "", "| key | type | default | meaning |", "|---|---|---|---|"]
     for name, field in model.model_fields.items():
-        if name == "type" or name in skip or _is_section(field.annotation):
+        if name == "type" or name in skip or _is_section(field.annotation) or _optional_section(field.annotation):
             continue
         rows.append(f"| `{prefix}{name}` | {_type(field.annotation, field.metadata)} | {_default(field)} | "
                     f"{field.description or ''} |")  # fmt: skip

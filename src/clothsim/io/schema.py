@@ -19,6 +19,13 @@ def _as_tuple(value):
     return tuple(value) if isinstance(value, list) else value
 
 
+def _as_pair(value):
+    """A grid's [nx, ny], or one number (a disc's rings, or a square grid) standing for both."""
+    if isinstance(value, int) and not isinstance(value, bool):
+        return (value, value)
+    return _as_tuple(value)
+
+
 def _integer(value):
     """Literal choices compare equal to floats (8.0 == 8); a count must be written as an integer."""
     if isinstance(value, bool) or not isinstance(value, int):
@@ -48,10 +55,10 @@ class ClothSection(Section):
         description="Cloth from a mesh file (OBJ, STL, PLY; relative to the scene file) instead of a builder; "
         "its texture u gives the warp",
     )
-    resolution: int | Annotated[
-        tuple[Annotated[int, Field(ge=2)], Annotated[int, Field(ge=2)]], BeforeValidator(_as_tuple)
+    resolution: Annotated[
+        tuple[Annotated[int, Field(ge=2)], Annotated[int, Field(ge=2)]], BeforeValidator(_as_pair)
     ] | None = Field(None, description="grid: particles along x (i) and y (j), each >= 2, default [32, 32]; "
-                     "disc: rings of particles, >= 1, default 20")  # fmt: skip
+                     "disc: rings of particles (one number), default 20")  # fmt: skip
     size: Annotated[tuple[Positive, Positive], BeforeValidator(_as_tuple)] = Field(
         (1.0, 1.0), description="grid only: side lengths along x and y [m]"
     )
@@ -75,16 +82,6 @@ class ClothSection(Section):
         [], description='Pinned particles: "edge:left", "corner:left-top", "i:A-B", "j:A-B" (grids), "index:K"'
     )
 
-    @model_validator(mode="after")
-    def _resolution_fits_shape(self):
-        resolution = self.resolution
-        if self.mesh is None and self.shape == "disc" and resolution is not None:
-            if not isinstance(resolution, int) or isinstance(resolution, bool) or resolution < 1:
-                raise ValueError("resolution: a disc takes one number of rings >= 1")
-        if self.mesh is None and self.shape == "grid" and resolution is not None and not isinstance(resolution, tuple):
-            raise ValueError("resolution: a grid takes [nx, ny]")
-        return self
-
     @field_validator("mesh")
     @classmethod
     def _exists(cls, path: str | None) -> str | None:
@@ -94,11 +91,11 @@ class ClothSection(Section):
 
     @property
     def grid_resolution(self) -> tuple[int, int]:
-        return self.resolution if isinstance(self.resolution, tuple) else (32, 32)
+        return (32, 32) if self.resolution is None else self.resolution
 
     @property
     def disc_rings(self) -> int:
-        return self.resolution if isinstance(self.resolution, int) else 20
+        return 20 if self.resolution is None else self.resolution[0]
 
 
 class SpringsSection(Section):
@@ -110,7 +107,7 @@ class SpringsSection(Section):
 class MaterialSection(Section):
     preset: str | None = Field(
         None,
-        description="A measured fabric or alias (`clothsim presets`); keys given here override it; "
+        description="A measured fabric or a plain word for one (listed below); keys given here override it; "
         "without one, unspecified keys come from `cotton`",
     )
     density: float | None = Field(None, gt=0, description="Areal density [kg/m^2]")

@@ -120,13 +120,13 @@ def fibre_elements(
 
 
 @njit(cache=True, inline="always")
-def bend_vector(x, quad, weight):
-    """Return ``sum_i K_i x_i`` of one bending element [m]: zero when flat; ``|e| theta`` for a hinge folded by theta."""
+def bend_vector(x, element, weight):
+    """Return ``sum_i K_i x_i`` of one bending element [m]: zero when flat, |e| theta for a hinge folded by theta."""
     cx = 0.0
     cy = 0.0
     cz = 0.0
     for corner in range(4):
-        p = quad[corner]
+        p = element[corner]
         cx += weight[corner] * x[p, 0]
         cy += weight[corner] * x[p, 1]
         cz += weight[corner] * x[p, 2]
