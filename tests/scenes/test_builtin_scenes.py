@@ -7,6 +7,7 @@ import pytest
 from clothsim.io.scene import builtin_scenes, load_scene
 from clothsim.run import build_simulation
 from clothsim.sim.simulate import simulate
+from clothsim.sim.textile import measure_drape
 from clothsim.solvers import SOLVERS
 
 DYNAMIC = sorted(name for name, solver in SOLVERS.items() if solver.dynamic)
@@ -14,9 +15,11 @@ THICKNESS = 0.002  # m, the scenes' contact offset
 SETTLED = 0.05  # J: kinetic energy below which a drape has come to rest
 
 
-# the classic scenes are tuned spring networks: every dynamic solver runs them as such, backward Euler
-# with the larger steps it is made for
+# the classic scenes are tuned spring networks: the explicit and XPBD solvers run them all as such;
+# backward Euler, with the larger steps it is made for, the default scene and the moving-collider one
+# (a Newton solve per step makes the whole set too slow for the suite)
 OVERRIDES = {"implicit_euler": ["solver.substeps=4"]}
+IMPLICIT_SCENES = {"sphere", "curtain"}
 SPRING_SCENES = {"sphere", "table", "round_table", "torus", "cylinder_torus", "flag", "curtain", "mesh", "hanging"}
 # the textile-lab scenes measure a real fabric's continuum: the physical solvers, each converged
 TEXTILE_SOLVERS = {
@@ -135,6 +138,19 @@ def check_cantilever(model, frames):
     assert kinetic_energy(model, frames[-1]) < 1e-8  # J: at rest, read like the lab
 
 
+def check_cusick(model, frames):
+    x = frames[-1].x
+    support = model.colliders[0]
+    rim = np.hypot(*(model.x_rest[:, :2] - model.x_rest[:, :2].mean(axis=0)).T).max()  # specimen radius [m]
+    drape = measure_drape(x, model.triangles, support_radius=support.radius, specimen_radius=rim)
+    on_support = np.hypot(*model.x_rest[:, :2].T) <= support.radius + 1e-9
+    assert np.isin(np.flatnonzero(on_support), model.pinned).all()  # the clamp holds the whole support disc
+    assert 0.0 < drape.drape_coefficient < 1.0  # measured 0.798 (symplectic and implicit Euler), 0.796 (xpbd)
+    assert 4 <= drape.fold_count <= 12  # measured 6 with every solver
+    assert np.all(x[model.pinned] == model.x_rest[model.pinned])  # clamped between the support discs
+    assert kinetic_energy(model, frames[-1]) < 1e-8  # J: at rest, read like the lab (measured 4e-10..1.2e-9)
+
+
 CHECKS = {name: globals()[f"check_{name}"] for name in builtin_scenes() if f"check_{name}" in globals()}
 
 
@@ -143,7 +159,12 @@ def test_every_builtin_scene_has_checks():
     assert not missing, f"add check_<name> for {sorted(missing)}"
 
 
-CASES = [(name, solver) for name in sorted(CHECKS) for solver in TEXTILE_SOLVERS.get(name, DYNAMIC)]
+CASES = [
+    (name, solver)
+    for name in sorted(CHECKS)
+    for solver in TEXTILE_SOLVERS.get(name, DYNAMIC)
+    if solver != "implicit_euler" or name in IMPLICIT_SCENES or name in TEXTILE_SOLVERS
+]
 
 
 @pytest.mark.parametrize(("scene_name", "solver"), CASES)

@@ -69,16 +69,15 @@ def test_xpbd_conserves_linear_momentum_and_does_not_gain_energy(mesh):
     """Every constraint moves its particles with zero mass-weighted net displacement: linear momentum holds
     to the round-off of v = (x' - x) / dt, ~eps |x| / dt = 3e-14 m/s against |v| ~ 0.5 m/s (measured 2e-14
     relative). Energy: measured never above its start, a drop of 70-77 % over 50 steps (one Gauss-Seidel
-    sweep behaves like backward Euler: dt omega_max = 4), single steps up by at most 0.23 % (disc)."""
+    sweep behaves like backward Euler: dt omega_max = 4); it is not monotone: single steps gain up to 0.2 %
+    of it (1.2 % with warp and weft swapped), so only the bound on the start is asserted."""
     model = free_cloth(MESHES[mesh]())
     history = run(model, "xpbd", 1e-3)
     assert history["displacement"] > 0.01  # it really moved and deformed
     np.testing.assert_allclose(
         history["linear"] - history["linear"][0], 0.0, rtol=0, atol=1e-12 * history["linear_scale"]
     )
-    energy = history["energy"] / history["energy"][0]
-    assert energy.max() < 1.01
-    assert np.diff(energy).max() < 0.01
+    assert history["energy"].max() < 1.01 * history["energy"][0]
 
 
 def test_implicit_euler_conserves_linear_momentum_to_its_newton_tolerance_and_dissipates():

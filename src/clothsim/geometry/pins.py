@@ -50,7 +50,7 @@ def select_pinned(
             if not radius > 0.0:
                 raise ValueError(f"pin selector {selector!r}: within needs a radius > 0 [m]")
             distance = np.linalg.norm(x_rest - x_rest.mean(axis=0), axis=1)
-            chosen.append(np.flatnonzero(distance <= radius))
+            chosen.append(np.flatnonzero(distance <= radius * (1.0 + 1e-9)))  # a ring at exactly R is in
             continue
         if kind not in ("edge", "corner", "i", "j"):
             raise ValueError(f"pin selector {selector!r}: expected {SELECTOR_HELP}")

@@ -18,10 +18,12 @@ B_diagonal. A grid cantilever then is the finite-difference elastica and converg
 Hinges, on any mesh. Every interior edge (v0, v1) with opposite corners v2 and v3 is a hinge. Its energy is
 ``E = k |sum_i K_i x_i|^2 / 2`` where the weights K annihilate every affine function of the flat rest
 hinge (so a flat cloth, and any rigid motion of it, stores nothing) and ``k = B / (A0 + A1)``
-with the hinge's triangle areas A0, A1 and bending rigidity B [N*m]. For a surface bent
-isometrically with curvature kappa the sum over hinges converges to ``B kappa^2 / 2`` per unit area
-as the mesh is refined (checked on right-triangle grids and equilateral meshes, along both axes:
-tests/sim/test_bending.py; the paper's weight 3/(A0 + A1) belongs to its own scaling of K).
+with the hinge's triangle areas A0, A1 and bending rigidity B [N*m]. On equilateral meshes a
+cylinder of curvature kappa stores ``B kappa^2 / 2`` per unit area in the limit (1 % at 65 rows,
+first order); on other triangulations the weight is only approximate: the ring triangulation of
+``build_disc`` stores up to 14 % more and the per-hinge anisotropy B(phi) is rough there
+(tests/sim/test_bending.py measures both). Hinges give self-consistent drapes (Cusick: converged
+under refinement); quantitative bending belongs on grids, whose fibres are exact.
 Bergou, Wardetzky, Harmon, Zorin, Grinspun 2006, "A quadratic bending model for inextensible
 surfaces" (SGP), and Wardetzky et al. 2007, "Discrete quadratic curvature energies".
 
@@ -30,8 +32,7 @@ momentum conservation, and a constant matrix for implicit solvers. Cloth is wove
 state of bending is flat whatever the rest shape of the mesh.
 
 Anisotropy: each hinge takes the rigidity of the direction it bends, ``B(phi)`` with phi the angle
-between the warp and the in-plane normal of the edge (``Material.bending_rigidity``). On a regular
-grid only the edges across the warp bend when a warp strip bends, so B_warp and B_weft are exact there.
+between the warp and the in-plane normal of the edge (``Material.bending_rigidity``).
 """
 
 import numpy as np

@@ -69,7 +69,10 @@ class SolverImplicitEuler:
         _predict(state_in.x, state_in.v, x_hat, model.inv_mass, model.gravity, model.triangles,
                  model.vertex_triangle_offset, model.vertex_triangle, model.force_kind, model.force_params,
                  model.force_gusts, model.damping, state_in.t, dt)  # fmt: skip
-        x[:] = x_hat
+        # Newton starts from the inertial step without gravity: x_hat itself strains the cloth next to its
+        # pins by dt^2 g, which the Newton iterations would first have to undo
+        np.multiply(state_in.v, dt / (1.0 + model.damping * dt), out=x)
+        x += state_in.x
         scale = np.linalg.norm(model.mass[free] * np.linalg.norm(model.gravity)) or 1.0
         potential = self._potential(model, x, x_hat, inertia)
         for _ in range(self.newton_iterations + 1):
