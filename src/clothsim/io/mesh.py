@@ -18,19 +18,9 @@ def read_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
         SceneError: The file is missing, unreadable, holds no triangles, or has a degenerate or
             non-manifold triangle; the message names the file and the triangle.
     """
-    import trimesh
-
-    try:
-        mesh = trimesh.load(Path(path), force="mesh", process=True)
-    except Exception as error:  # trimesh raises many kinds for malformed files
-        raise SceneError(f"{path}: cannot read mesh: {error}") from None
-    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-        raise SceneError(f"{path}: the file holds no triangles")
+    mesh = _load(path, process=True)
     vertices = np.asarray(mesh.vertices, dtype=np.float64)
     triangles = np.asarray(mesh.faces, dtype=np.int32)
-    if not np.isfinite(vertices).all():
-        bad = int(np.flatnonzero(~np.isfinite(vertices).all(axis=1))[0])
-        raise SceneError(f"{path}: vertex {bad} is not finite")
     problem = mesh_problem(vertices, triangles)
     if problem:
         raise SceneError(f"{path}: {problem}")
@@ -53,20 +43,9 @@ def read_cloth_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarra
             degenerate or non-manifold triangle; the message names the file and the triangle (as
             ``read_mesh``).
     """
-    import trimesh
-
-    try:
-        # process=False keeps trimesh from merging vertices, which would throw the uv away
-        mesh = trimesh.load(Path(path), force="mesh", process=False)
-    except Exception as error:  # trimesh raises many kinds for malformed files
-        raise SceneError(f"{path}: cannot read mesh: {error}") from None
-    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
-        raise SceneError(f"{path}: the file holds no triangles")
+    mesh = _load(path, process=False)  # unprocessed: trimesh's own merging would throw the uv away
     file_vertices = np.asarray(mesh.vertices, dtype=np.float64)
     faces = np.asarray(mesh.faces, dtype=np.int64)
-    if not np.isfinite(file_vertices).all():
-        bad = int(np.flatnonzero(~np.isfinite(file_vertices).all(axis=1))[0])
-        raise SceneError(f"{path}: vertex {bad} is not finite")
     uv = getattr(mesh.visual, "uv", None)
     corner_uv = None
     if uv is not None and len(uv) == len(file_vertices):
@@ -82,3 +61,24 @@ def read_cloth_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarra
     if problem:
         raise SceneError(f"{path}: {problem}")
     return vertices, triangles, corner_uv
+
+
+def _load(path: str | Path, *, process: bool):
+    """Return the trimesh of a mesh file with at least one triangle and finite vertices.
+
+    Raises:
+        SceneError: The file is missing or unreadable, holds no triangles, or has a non-finite vertex.
+    """
+    import trimesh
+
+    try:
+        mesh = trimesh.load(Path(path), force="mesh", process=process)
+    except Exception as error:  # trimesh raises many kinds for malformed files
+        raise SceneError(f"{path}: cannot read mesh: {error}") from None
+    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
+        raise SceneError(f"{path}: the file holds no triangles")
+    vertices = np.asarray(mesh.vertices)
+    if not np.isfinite(vertices).all():
+        bad = int(np.flatnonzero(~np.isfinite(vertices).all(axis=1))[0])
+        raise SceneError(f"{path}: vertex {bad} is not finite")
+    return mesh
