@@ -135,7 +135,7 @@ class Model:
 
     @property
     def continuum(self) -> bool:
-        """Whether the cloth has a membrane and bending hinges instead of (or besides) springs."""
+        """Whether the cloth has a membrane and bending elements instead of (or besides) springs."""
         return len(self.membrane_area) > 0
 
     @property
@@ -252,7 +252,7 @@ def build_model(
 
 
 def _continuum_terms(mesh: TriangleMesh, material: Material, corner_uv) -> dict:
-    """Return the membrane and hinge fields of a Model for ``material`` on ``mesh``."""
+    """Return the membrane and bending fields of a Model for ``material`` on ``mesh``."""
     uv = mesh.uv[mesh.triangles] if corner_uv is None else np.asarray(corner_uv, dtype=np.float64)
     coords = material_coordinates(mesh.x, mesh.triangles, corner_uv=uv)
     dm_inv, area = rest_shape_matrices(coords)

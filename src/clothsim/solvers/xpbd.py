@@ -29,14 +29,16 @@ class SolverXPBD:
     Coulomb friction relative to the collider surface).
 
     Constraints: springs ``C = |x_q - x_p| - L0``; membrane triangles ``C = (G11, G22, 2 G12)`` with
-    ``K = dt^2 A C_membrane`` (a 3 x 3 solve per triangle); bending hinges ``C = sum_i K_i x_i``, whose
-    Jacobian is ``K_i I`` so that the 3 x 3 system is diagonal. With small steps (many substeps, one
-    iteration; Macklin et al. 2019, "Small steps in physics simulation") the lambda of a step start from
-    zero, and a static equilibrium is a fixed point of the step whatever dt, so statics converge to the
-    elastic solution as the run settles.
+    ``K = dt^2 A C_membrane`` (a 3 x 3 solve per triangle); bending elements ``C = sum_i K_i x_i``, whose
+    Jacobian is ``K_i I`` so that the 3 x 3 system is diagonal. The multipliers start from zero every
+    step (small steps: many substeps, few iterations; Macklin et al. 2019, "Small steps in physics
+    simulation"). A step converges to backward Euler's as the sweeps converge, and so do statics; a stiff
+    membrane next to soft bending needs many: on a denim-like cantilever at 20 substeps per 1/60 s, one
+    sweep stretches the strip 4 % (true: 7e-5) and it bends as if its rigidity were a fifth; 16 sweeps come
+    within 1.5 % of the bending length and 40 within 0.05 %.
 
     Stability: unconditionally stable for the elastic terms (a constraint cannot overshoot); stiff
-    materials need enough substeps to converge, not to stay bounded. Free fall is exact:
+    materials need enough sweeps to converge, not to stay bounded. Free fall is exact:
     ``x_n = x0 + v0 n dt + g dt^2 n (n + 1) / 2`` as in symplectic Euler. Momentum: each constraint
     moves its particles with zero net mass-weighted displacement, so linear momentum is conserved.
 
