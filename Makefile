@@ -32,6 +32,7 @@ test: $(BIN)/clothsim system validator
 bench: $(BIN)/clothsim system
 	$(BIN)/python benchmarks/step.py
 	$(BIN)/python benchmarks/outputs.py
+	$(BIN)/python benchmarks/continuum.py
 
 images: $(BIN)/clothsim system
 	$(BIN)/python scripts/render_readme_images.py

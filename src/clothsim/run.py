@@ -20,7 +20,7 @@ from clothsim.core.errors import Interrupted, SceneError, SimulationError
 from clothsim.core.linalg import quaternion_from_matrix
 from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
 from clothsim.geometry.pins import select_pinned
-from clothsim.geometry.stencil import SpringClass, Springs, grid_springs
+from clothsim.geometry.stencil import NO_SPRINGS, SpringClass, Springs, grid_springs
 from clothsim.geometry.topology import mesh_edges
 from clothsim.io.atomic import write_json
 from clothsim.io.checkpoint import read_checkpoint, scene_digest, write_checkpoint
@@ -111,9 +111,6 @@ def build_simulation(scene: Scene) -> Simulation:
         substeps=scene.solver.substeps,
         frame_count=scene.output.frames,
     )
-
-
-NO_SPRINGS = Springs(pairs=np.zeros((0, 2), np.int32), rest_length=np.zeros(0), spring_class=np.zeros(0, np.int8))
 
 
 def _spring_network(scene: Scene, mesh: TriangleMesh, material: Material) -> tuple[Springs, np.ndarray]:

@@ -8,7 +8,7 @@ from scipy.spatial.transform import Rotation
 from clothsim.geometry.disc import build_disc
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import TriangleMesh
-from clothsim.run import NO_SPRINGS
+from clothsim.geometry.stencil import NO_SPRINGS
 from clothsim.sim.elastic import elastic_energy, elastic_forces
 from clothsim.sim.material import Material
 from clothsim.sim.model import Model, build_model

@@ -5,13 +5,12 @@ import pytest
 from builders import grid_model
 
 from clothsim.geometry.mesh import TriangleMesh
-from clothsim.geometry.stencil import Springs
+from clothsim.geometry.stencil import NO_SPRINGS
 from clothsim.sim.forces import ForceDrag, ForceWind, Gust, external_force, pack_forces, wind_at
 from clothsim.sim.model import build_model
 
 # a right triangle of area 0.5 m^2 in the xy plane, normal +z
 X = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
-NO_SPRINGS = Springs(pairs=np.zeros((0, 2), np.int32), rest_length=np.zeros(0), spring_class=np.zeros(0, np.int8))
 
 
 def triangle_forces(force, x=X, v=None, t=0.0):

@@ -9,7 +9,7 @@ from clothsim.core.linalg import rotation_matrix_xyz
 from clothsim.geometry.disc import build_disc
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
-from clothsim.run import NO_SPRINGS
+from clothsim.geometry.stencil import NO_SPRINGS
 from clothsim.sim.elastic import elastic_energy, elastic_forces
 from clothsim.sim.material import Material
 from clothsim.sim.model import Model, build_model

@@ -145,7 +145,7 @@ def continuum_disc(**model_args):
     """A 30 cm disc of continuum cloth (membrane and hinges) above a sphere."""
     from clothsim.geometry.disc import build_disc
     from clothsim.geometry.mesh import lumped_vertex_area
-    from clothsim.run import NO_SPRINGS
+    from clothsim.geometry.stencil import NO_SPRINGS
     from clothsim.sim.material import Material
     from clothsim.sim.model import build_model
 

@@ -71,6 +71,10 @@ class Springs:
         return len(self.pairs)
 
 
+NO_SPRINGS = Springs(pairs=np.zeros((0, 2), np.int32), rest_length=np.zeros(0), spring_class=np.zeros(0, np.int8))
+"""The empty network of a continuum cloth."""
+
+
 def grid_springs(resolution: tuple[int, int], x_rest: Vec3Array, neighbourhood: int) -> Springs:
     """Join every grid particle to its neighbours within the stencil.
 

@@ -82,18 +82,13 @@ def _elastic_force_kernel(
 def elastic_forces(model: Model, x: np.ndarray, f_out: np.ndarray | None = None) -> np.ndarray:
     """Return the elastic force on every particle [N], shape (N, 3): springs, membrane and bending."""
     f = np.empty_like(x) if f_out is None else f_out
-    _elastic_force_kernel(x, f, *elastic_arrays(model))
-    return f
-
-
-def elastic_arrays(model: Model) -> tuple:
-    """Return the Model arrays the elastic kernels take, in their order after ``(x, f_out)``."""
-    return (
-        model.neighbour_offset, model.neighbour, model.neighbour_rest_length, model.neighbour_stiffness,
+    _elastic_force_kernel(
+        x, f, model.neighbour_offset, model.neighbour, model.neighbour_rest_length, model.neighbour_stiffness,
         model.triangles, model.vertex_triangle_offset, model.vertex_triangle,
         model.membrane_dm_inv, model.membrane_area, model.membrane_matrix,
         model.bend_element, model.bend_weight, model.bend_stiffness, model.vertex_bend_offset, model.vertex_bend,
     )  # fmt: skip
+    return f
 
 
 @njit(cache=True)

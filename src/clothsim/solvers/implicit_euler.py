@@ -64,8 +64,8 @@ class SolverImplicitEuler:
         state_out.t = state_in.t + dt
         update_collider_poses(model, state_out)
         x_hat, x, gradient, direction = work["x_hat"], state_out.x, work["gradient"], work["direction"]
-        inertia = (1.0 + model.damping * dt) / (dt * dt) * model.mass
-        free = work["free"]
+        inertia, free = work["inertia"], work["free"]
+        np.multiply(model.mass, (1.0 + model.damping * dt) / (dt * dt), out=inertia)
         _predict(state_in.x, state_in.v, x_hat, model.inv_mass, model.gravity, model.triangles,
                  model.vertex_triangle_offset, model.vertex_triangle, model.force_kind, model.force_params,
                  model.force_gusts, model.damping, state_in.t, dt)  # fmt: skip
@@ -73,7 +73,7 @@ class SolverImplicitEuler:
         # pins by dt^2 g, which the Newton iterations would first have to undo
         np.multiply(state_in.v, dt / (1.0 + model.damping * dt), out=x)
         x += state_in.x
-        scale = np.linalg.norm(model.mass[free] * np.linalg.norm(model.gravity)) or 1.0
+        scale = work["weight"]
         potential = self._potential(model, x, x_hat, inertia)
         for _ in range(self.newton_iterations + 1):
             elastic_forces(model, x, work["force"])
@@ -96,9 +96,10 @@ class SolverImplicitEuler:
                 _direct_solve(pattern, work["values"], free, gradient, direction)
             # backtracking line search on the incremental potential
             trial, step_length = work["trial"], 1.0
-            slope = float(np.sum(gradient * direction))
+            slope = float(np.vdot(gradient, direction))
             while True:
-                np.add(x, step_length * direction, out=trial)
+                np.multiply(direction, step_length, out=trial)
+                trial += x
                 candidate = self._potential(model, trial, x_hat, inertia)
                 if candidate <= potential + 1e-4 * step_length * slope or step_length < 1e-4:
                     break
@@ -120,7 +121,7 @@ class SolverImplicitEuler:
 
     @staticmethod
     def _potential(model: Model, y: np.ndarray, x_hat: np.ndarray, inertia: np.ndarray) -> float:
-        return 0.5 * float(np.sum(inertia[:, None] * (y - x_hat) ** 2)) + elastic_energy(model, y)
+        return _inertial_energy(y, x_hat, inertia) + elastic_energy(model, y)
 
     def _workspace_for(self, model: Model) -> dict:
         """Return the solver's arrays for ``model``, allocated on its first step."""
@@ -131,7 +132,8 @@ class SolverImplicitEuler:
             shape = (model.particle_count, 3)
             work.update(model=model, pattern=pattern, values=np.zeros((pattern.block_count, 3, 3)),
                         block_inverse=np.zeros((model.particle_count, 3, 3)), free=model.inv_mass > 0.0,
-                        last_residual=0.0, direct=False, **{name: np.zeros(shape) for name in
+                        last_residual=0.0, direct=False, inertia=np.zeros(model.particle_count),
+                        weight=_weight_norm(model), **{name: np.zeros(shape) for name in
                         ("x_hat", "gradient", "direction", "force", "trial", "r", "z", "p", "q")})  # fmt: skip
         return work
 
@@ -154,6 +156,22 @@ def _predict(x, v, x_hat, inv_mass, gravity, triangles, vertex_triangle_offset, 
         x_hat[p, 0] = x[p, 0] + (dt * v[p, 0] + dt * dt * (gravity[0] + w * fx)) * damp
         x_hat[p, 1] = x[p, 1] + (dt * v[p, 1] + dt * dt * (gravity[1] + w * fy)) * damp
         x_hat[p, 2] = x[p, 2] + (dt * v[p, 2] + dt * dt * (gravity[2] + w * fz)) * damp
+
+
+def _weight_norm(model: Model) -> float:
+    """Return ``|M g|`` over the free particles [N], the scale of the Newton residual (1 N without gravity)."""
+    free = model.inv_mass > 0.0
+    return float(np.linalg.norm(model.mass[free]) * np.linalg.norm(model.gravity)) or 1.0
+
+
+@njit(cache=True)
+def _inertial_energy(y, x_hat, inertia):
+    """|y - x_hat|^2_M' / (2 dt^2) [J], with ``inertia = M' / dt^2``."""
+    total = 0.0
+    for p in range(y.shape[0]):
+        for k in range(3):
+            total += inertia[p] * (y[p, k] - x_hat[p, k]) ** 2
+    return 0.5 * total
 
 
 @njit(cache=True)

@@ -33,9 +33,9 @@ class SolverXPBD:
     Jacobian is ``K_i I`` so that the 3 x 3 system is diagonal. The multipliers start from zero every
     step (small steps: many substeps, few iterations; Macklin et al. 2019, "Small steps in physics
     simulation"). A step converges to backward Euler's as the sweeps converge, and so do statics; a stiff
-    membrane next to soft bending needs many: on a denim-like cantilever at 20 substeps per 1/60 s, one
-    sweep stretches the strip 4 % (true: 7e-5) and it bends as if its rigidity were a fifth; 16 sweeps come
-    within 1.5 % of the bending length and 40 within 0.05 %.
+    membrane next to soft bending needs many: the denim ``cantilever`` at 20 substeps per 1/60 s reads
+    0.54, 0.96 and 0.9985 of its bending length at 1, 16 and 40 sweeps (``benchmarks/continuum.py``);
+    one sweep lets the strip stretch a few % where the material allows 1e-4.
 
     Stability: unconditionally stable for the elastic terms (a constraint cannot overshoot); stiff
     materials need enough sweeps to converge, not to stay bounded. Free fall is exact:
