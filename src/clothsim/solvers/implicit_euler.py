@@ -36,8 +36,8 @@ class SolverImplicitEuler:
 
     Convergence: the membrane Hessian is Gauss-Newton plus the tensile part of the geometric term, so
     Newton converges linearly where the cloth is in compression; stiff, light fabrics need the most
-    iterations (white-dots-on-blk's cantilever: 8 iterations per step settle 4 % short of its bending
-    length, 30 reach it to 0.01 %). ``residual`` reports how far each step got.
+    iterations (the default 30 holds every measured fabric's cantilever within 3 %:
+    tests/validation/test_cantilever.py). ``residual`` reports how far each step got.
 
     Stability: unconditionally stable (Phi has a minimiser for every dt); backward Euler damps the
     highest modes numerically, more the larger dt. dt = 1/60 s is fine for the stiffest measured fabric.
