@@ -26,7 +26,13 @@ from clothsim.io.atomic import write_json
 from clothsim.io.checkpoint import read_checkpoint, scene_digest, write_checkpoint
 from clothsim.io.images import write_gif, write_mp4, write_png
 from clothsim.io.scene import scene_to_toml
-from clothsim.io.scene_objects import cloth_from_scene, colliders_from_scene, forces_from_scene, material_from_scene
+from clothsim.io.scene_objects import (
+    bodies_from_scene,
+    cloth_from_scene,
+    colliders_from_scene,
+    forces_from_scene,
+    material_from_scene,
+)
 from clothsim.io.schema import Scene
 from clothsim.io.trajectory import read_trajectory, write_trajectory
 from clothsim.io.writers import WRITERS
@@ -80,6 +86,8 @@ def build_simulation(scene: Scene) -> Simulation:
         raise SceneError('cloth.model: the springs model needs a grid cloth; use cloth.model = "continuum"')
     if continuum and solver.name == "relaxation":
         raise SceneError('cloth.model: the relaxation solver moves springs only; use cloth.model = "springs"')
+    if scene.bodies and not solver.dynamic:
+        raise SceneError(f"bodies: the {solver.name} solver has no dynamics to move rigid bodies; use another solver")
     springs, stiffness = _spring_network(scene, mesh, material) if not continuum else (NO_SPRINGS, 0.0)
     try:
         pinned = select_pinned(scene.cloth.pin, mesh.grid_resolution, mesh.vertex_count, x_rest=mesh.x)
@@ -100,6 +108,10 @@ def build_simulation(scene: Scene) -> Simulation:
             material=material,
             continuum=continuum,
             corner_uv=corner_uv,
+            self_collision=scene.cloth.self_collision,
+            thickness=scene.cloth.thickness,
+            self_friction=scene.cloth.self_friction,
+            bodies=bodies_from_scene(scene),
         )
     except ValueError as error:
         raise SceneError(f"{scene.name}: {error}") from None
@@ -212,8 +224,9 @@ def run_scene(
 
     trajectory = recording.save(out)
     if status == "completed":
-        animation = Animation(name=scene.name, trajectory=trajectory, fps=scene.output.fps,
-                              colliders=shapes_of(model.colliders, [c.type for c in scene.colliders]))  # fmt: skip
+        shapes = shapes_of(model.colliders, [c.type for c in scene.colliders], model.bodies,
+                           [b.type for b in scene.bodies])  # fmt: skip
+        animation = Animation(name=scene.name, trajectory=trajectory, fps=scene.output.fps, colliders=shapes)
         for name in scene.output.formats:
             if name in WRITERS:
                 WRITERS[name](out, animation)
@@ -354,6 +367,8 @@ class _Recording:
         self.t = np.zeros(count)
         self.colliders_x = np.empty((count, len(model.colliders), 3))
         self.colliders_q = np.empty((count, len(model.colliders), 4))
+        self.bodies_x = np.empty((count, model.body_count, 3))
+        self.bodies_q = np.empty((count, model.body_count, 4))
         self.frame = -1
         self.add(sim.state)
 
@@ -365,12 +380,14 @@ class _Recording:
         self.colliders_x[k] = state.collider_pose[:, :3]
         for c, pose in enumerate(state.collider_pose):
             self.colliders_q[k, c] = quaternion_from_matrix(pose[3:12].reshape(3, 3))
+        self.bodies_x[k], self.bodies_q[k] = state.bodies_x, state.bodies_q
 
     def trajectory(self) -> Trajectory:
         k = self.frame + 1
         return Trajectory(
             x=self.x[:k], t=self.t[:k], triangles=self.model.triangles, x_rest=self.model.x_rest, uv=self.model.uv,
             scene=self.scene_text, colliders_x=self.colliders_x[:k], colliders_q=self.colliders_q[:k],
+            bodies_x=self.bodies_x[:k], bodies_q=self.bodies_q[:k],
         )  # fmt: skip
 
     def save(self, out: Path) -> Trajectory:
@@ -397,6 +414,7 @@ class _Recording:
         k = saved.frame + 1
         self.x[:k], self.t[:k] = previous.x[:k], previous.t[:k]
         self.colliders_x[:k], self.colliders_q[:k] = previous.colliders_x[:k], previous.colliders_q[:k]
+        self.bodies_x[:k], self.bodies_q[:k] = previous.bodies_x[:k], previous.bodies_q[:k]
         self.frame, self.state = saved.frame, saved.state
 
 

@@ -15,6 +15,7 @@ def small_trajectory():
     return Trajectory(
         x=x, t=np.array([0.0, 0.1]), triangles=mesh.triangles, x_rest=mesh.x, uv=mesh.uv, scene="a = 1\n",
         colliders_x=np.zeros((2, 1, 3)), colliders_q=np.tile((1.0, 0.0, 0.0, 0.0), (2, 1, 1)),
+        bodies_x=np.zeros((2, 0, 3)), bodies_q=np.zeros((2, 0, 4)),
     )  # fmt: skip
 
 

@@ -35,7 +35,8 @@ def still_scene(*, flip: bool = False) -> Animation:
     x = np.stack([mesh.x, mesh.x]).astype(np.float32)
     centers = np.array([[[1.0, 0.0, 0.3], [0.0, 0.0, 0.0]]] * 2)
     trajectory = Trajectory(x=x, t=np.array([0.0, 0.1]), triangles=triangles, x_rest=mesh.x, uv=mesh.uv, scene="",
-                            colliders_x=centers, colliders_q=np.tile((1.0, 0.0, 0.0, 0.0), (2, 2, 1)))  # fmt: skip
+                            colliders_x=centers, colliders_q=np.tile((1.0, 0.0, 0.0, 0.0), (2, 2, 1)),
+                            bodies_x=np.zeros((2, 0, 3)), bodies_q=np.zeros((2, 0, 4)))  # fmt: skip
     return Animation(name="still", trajectory=trajectory, fps=10.0, colliders=shapes_of(colliders, ["sphere", "plane"]))
 
 

@@ -39,6 +39,31 @@ def mesh_edges(triangles: IndexArray) -> IndexArray:
     return np.stack([keys // width, keys % width], axis=1).astype(np.int32)
 
 
+def feature_owners(triangles: IndexArray, vertex_count: int) -> tuple[IndexArray, IndexArray, IndexArray, IndexArray]:
+    """Return each triangle's edges and one owning triangle per vertex and per edge.
+
+    Collision pairs found triangle pair by triangle pair are then counted once: a vertex (or edge)
+    takes part only from its owner, the lowest-index triangle that contains it.
+
+    Returns:
+        ``(edges (E, 2), triangle_edges (T, 3), vertex_owner (vertex_count,), edge_owner (E,))``, int32;
+        ``triangle_edges[t, c]`` is the edge from corner c to corner c + 1; a vertex in no triangle owns -1.
+    """
+    edges = mesh_edges(triangles)
+    tail, head, _ = _half_edges(triangles)
+    width = int(edges.max()) + 1 if edges.size else 1
+    keys = edges[:, 0].astype(np.int64) * width + edges[:, 1]
+    triangle_edges = np.searchsorted(keys, np.minimum(tail, head) * width + np.maximum(tail, head))
+    triangle_of = np.arange(len(tail)) // 3
+    vertex_owner = np.full(vertex_count, np.iinfo(np.int32).max, dtype=np.int64)
+    np.minimum.at(vertex_owner, tail, triangle_of)
+    vertex_owner[vertex_owner == np.iinfo(np.int32).max] = -1
+    edge_owner = np.full(len(edges), np.iinfo(np.int32).max, dtype=np.int64)
+    np.minimum.at(edge_owner, triangle_edges, triangle_of)
+    return (edges, triangle_edges.reshape(-1, 3).astype(np.int32), vertex_owner.astype(np.int32),
+            edge_owner.astype(np.int32))  # fmt: skip
+
+
 def edge_quads(triangles: IndexArray) -> IndexArray:
     """Return the hinge ``(v0, v1, v2, v3)`` of every edge shared by exactly two triangles.
 

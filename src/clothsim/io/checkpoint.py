@@ -32,6 +32,9 @@ def scene_digest(scene_text: str) -> str:
     return hashlib.sha256(scene_text.encode()).hexdigest()
 
 
+BODY_FIELDS = ("bodies_x", "bodies_q", "bodies_v", "bodies_w", "body_pose")
+
+
 def write_checkpoint(path: str | Path, frame: int, state: State, scene_text: str) -> None:
     """Write the state after ``frame`` frames atomically."""
     write_npz(
@@ -41,6 +44,7 @@ def write_checkpoint(path: str | Path, frame: int, state: State, scene_text: str
         v=state.v,
         t=np.array(state.t),
         collider_pose=state.collider_pose,
+        **{name: getattr(state, name) for name in BODY_FIELDS},
         scene_digest=np.array(scene_digest(scene_text)),
         version=np.array(__version__),
     )
@@ -55,7 +59,8 @@ def read_checkpoint(path: str | Path) -> Checkpoint:
     try:
         with np.load(path, allow_pickle=False) as data:
             pose = data["collider_pose"].copy()
-            state = State(x=data["x"].copy(), v=data["v"].copy(), t=float(data["t"]), collider_pose=pose)
+            bodies = {name: data[name].copy() for name in BODY_FIELDS if name in data}  # none before rigid bodies
+            state = State(x=data["x"].copy(), v=data["v"].copy(), t=float(data["t"]), collider_pose=pose, **bodies)
             return Checkpoint(frame=int(data["frame"]), state=state, scene_digest=str(data["scene_digest"]))
     except FileNotFoundError:
         raise SceneError(f"{path}: no checkpoint to resume from (run without --resume to start over)") from None

@@ -125,8 +125,8 @@ def write_glb(out_dir: str | Path, animation: Animation) -> list[Path]:
                 ],
             )
         )
-        center = trajectory.colliders_x[:, shape.index] @ AXES_Y_UP.T
-        rotation = np.array([_y_up_quaternion(q) for q in trajectory.colliders_q[:, shape.index]], dtype=np.float32)
+        center = animation.shape_x(shape) @ AXES_Y_UP.T
+        rotation = np.array([_y_up_quaternion(q) for q in animation.shape_q(shape)], dtype=np.float32)
         node = len(gltf.nodes)
         gltf.nodes.append(pygltflib.Node(name=shape.name, mesh=mesh_index, translation=center[0].tolist(),
                                          rotation=rotation[0].tolist()))  # fmt: skip

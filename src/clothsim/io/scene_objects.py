@@ -15,6 +15,7 @@ from clothsim.io.fabrics import preset
 from clothsim.io.mesh import read_cloth_mesh, read_mesh
 from clothsim.io.schema import ColliderBase as ColliderSectionBase
 from clothsim.io.schema import DragSection, MeshSection, Scene, WindSection
+from clothsim.sim.bodies import BODIES, BodyBase, body_volume
 from clothsim.sim.forces import Force, ForceDrag, ForceWind, Gust
 from clothsim.sim.material import Material
 
@@ -81,6 +82,23 @@ def _collider(section: ColliderSectionBase, where: str) -> ColliderBase:
         )  # fmt: skip
     keys = section.model_dump(exclude=_MOTION_KEYS)
     return COLLIDERS[section.type](motion=motion, **keys)
+
+
+DEFAULT_BODY_DENSITY = 1000.0
+"""Density [kg/m^3] of a body that gives neither mass nor density."""
+
+
+def bodies_from_scene(scene: Scene) -> tuple[BodyBase, ...]:
+    """Build the scene's rigid bodies; a density gives the mass through the body's volume."""
+    bodies = []
+    for section in scene.bodies:
+        keys = section.model_dump(exclude={"type", "mass", "density"})
+        mass = section.mass
+        if mass is None:
+            density = DEFAULT_BODY_DENSITY if section.density is None else section.density
+            mass = density * body_volume(section.type, radius=keys.get("radius", 0.0), size=keys.get("size", (0, 0, 0)))
+        bodies.append(BODIES[section.type](mass=mass, **keys))
+    return tuple(bodies)
 
 
 def forces_from_scene(scene: Scene) -> tuple[Force, ...]:

@@ -81,6 +81,11 @@ class ClothSection(Section):
     pin: list[str] = Field(
         [], description='Pinned particles: "edge:left", "corner:left-top", "i:A-B", "j:A-B" (grids), "index:K"'
     )
+    thickness: Positive = Field(
+        0.003, description="Thickness: layers of the cloth are kept this far apart, rigid bodies half of it [m]"
+    )
+    self_collision: bool = Field(True, description="Keep the cloth from passing through itself")
+    self_friction: NonNegative = Field(0.3, description="Coulomb friction between layers of the cloth [-]")
 
     @field_validator("mesh")
     @classmethod
@@ -254,6 +259,36 @@ ColliderSection = Annotated[
 ]
 
 
+class BodySectionBase(Section):
+    center: Vec3 = Field((0.0, 0.0, 1.0), description="Centre of mass at t = 0 [m]")
+    rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Orientation at t = 0, about x then y then z [deg]")
+    mass: Positive | None = Field(None, description="Mass [kg]; give this or density")
+    density: Positive | None = Field(None, description="Density [kg/m^3], default 1000 when no mass is given")
+    velocity: Vec3 = Field((0.0, 0.0, 0.0), description="Velocity at t = 0 [m/s]")
+    angular_velocity: Vec3 = Field((0.0, 0.0, 0.0), description="Angular velocity at t = 0, world axes [rad/s]")
+    friction: NonNegative = Field(0.3, description="Coulomb friction coefficient [-]")
+    restitution: float = Field(0.2, ge=0, le=1, description="Coefficient of restitution of impacts [-]")
+
+    @model_validator(mode="after")
+    def _mass_or_density(self):
+        if self.mass is not None and self.density is not None:
+            raise ValueError("give mass or density, not both")
+        return self
+
+
+class BodySphereSection(BodySectionBase):
+    type: Literal["sphere"]
+    radius: Positive = Field(0.1, description="Radius [m]")
+
+
+class BodyBoxSection(BodySectionBase):
+    type: Literal["box"]
+    size: Positive3 = Field((0.2, 0.2, 0.2), description="Full edge lengths along its own axes [m]")
+
+
+BodySection = Annotated[BodySphereSection | BodyBoxSection, Field(discriminator="type")]
+
+
 class GustSection(Section):
     amplitude: float = Field(ge=0, description="RMS gust speed [m/s]")
     period: float = Field(1.0, gt=0, description="Typical time between gusts [s]")
@@ -318,6 +353,9 @@ class Scene(Section):
     material: MaterialSection = MaterialSection()
     solver: SolverSection = SolverSection()
     colliders: list[ColliderSection] = Field([], description="Colliders, resolved in this order")
+    bodies: list[BodySection] = Field(
+        [], description="Rigid bodies: fall, hit the colliders and each other, push the cloth and are pushed back"
+    )
     forces: list[ForceSection] = Field([], description="External forces: wind, drag")
     measurements: list[MeasureSection] = Field(
         [],

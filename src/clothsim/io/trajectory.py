@@ -21,6 +21,8 @@ def write_trajectory(path: str | Path, trajectory: Trajectory) -> Path:
         scene=np.array(trajectory.scene),
         colliders_x=trajectory.colliders_x.astype(np.float64),
         colliders_q=trajectory.colliders_q.astype(np.float64),
+        bodies_x=trajectory.bodies_x.astype(np.float64),
+        bodies_q=trajectory.bodies_q.astype(np.float64),
     )
     return Path(path)
 
@@ -42,7 +44,12 @@ def write_npz(path: str | Path, **arrays: np.ndarray) -> None:
 def read_trajectory(path: str | Path) -> Trajectory:
     """Read a trajectory.npz written by ``write_trajectory``."""
     with np.load(path, allow_pickle=False) as data:
+        frames = len(data["t"])
+        # files from before rigid bodies have none
+        bodies_x = data["bodies_x"] if "bodies_x" in data else np.zeros((frames, 0, 3))
+        bodies_q = data["bodies_q"] if "bodies_q" in data else np.zeros((frames, 0, 4))
         return Trajectory(
             x=data["x"], t=data["t"], triangles=data["triangles"], x_rest=data["x_rest"],
             uv=data["uv"], scene=str(data["scene"]), colliders_x=data["colliders_x"], colliders_q=data["colliders_q"],
+            bodies_x=bodies_x, bodies_q=bodies_q,
         )  # fmt: skip

@@ -63,9 +63,9 @@ def write_usd(out_dir: str | Path, animation: Animation, *, suffix: str = ".usdc
         orient = mesh.AddOrientOp(UsdGeom.XformOp.PrecisionDouble)
         frames = [0] if static else range(trajectory.frame_count + 1)
         for frame in frames:
-            w, qx, qy, qz = trajectory.colliders_q[frame, shape.index]
+            w, qx, qy, qz = animation.shape_q(shape)[frame]
             time = Usd.TimeCode.Default() if static else frame
-            translate.Set(Gf.Vec3d(*trajectory.colliders_x[frame, shape.index].tolist()), time)
+            translate.Set(Gf.Vec3d(*animation.shape_x(shape)[frame].tolist()), time)
             orient.Set(Gf.Quatd(float(w), float(qx), float(qy), float(qz)), time)
     stage.GetRootLayer().Save()
     if suffix == ".usdz":

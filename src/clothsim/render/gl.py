@@ -107,8 +107,7 @@ def is_floor(animation: Animation, shape) -> bool:
     """True for a horizontal plane collider: pictures show it as the floor square, not as its own mesh."""
     if not shape.name.startswith("plane"):
         return False
-    t = animation.trajectory
-    normal = _model_matrix(t.colliders_x[0, shape.index], t.colliders_q[0, shape.index])[:3, 2]
+    normal = _model_matrix(animation.shape_x(shape)[0], animation.shape_q(shape)[0])[:3, 2]
     return bool(normal[2] > 0.999)
 
 
@@ -117,7 +116,7 @@ def floor_height(animation: Animation) -> float:
     t = animation.trajectory
     for shape in animation.colliders:
         if is_floor(animation, shape):
-            return float(t.colliders_x[0, shape.index, 2])
+            return float(animation.shape_x(shape)[0, 2])
     return float(t.x[..., 2].min()) - 0.01
 
 
@@ -215,7 +214,7 @@ class Renderer:
         vbo.write(np.hstack([x, vertex_normals(x, self.cloth_triangles)]).astype("f4").tobytes())
         draws = [(self.cloth, np.eye(4), FRONT, BACK, 0.0), (self.floor, np.eye(4), FLOOR, FLOOR, 0.25)]
         for shape, mesh in self.colliders:
-            model = _model_matrix(t.colliders_x[frame, shape.index], t.colliders_q[frame, shape.index])
+            model = _model_matrix(self.animation.shape_x(shape)[frame], self.animation.shape_q(shape)[frame])
             draws.append((mesh, model, COLLIDER, COLLIDER, 0.0))
 
         # shadow pass

@@ -51,7 +51,7 @@ def project_out(px, py, pz, kind, params, data, pose, thickness):
 
 
 @njit(cache=True, inline="always")
-def _sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
+def sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
     """Move local end point b out of the collider along the path from a, without tunnelling.
 
     If a starts clear of the offset surface ``phi = thickness``, the segment a -> b is sphere-traced
@@ -100,7 +100,7 @@ def resolve_contact(
 ):  # fmt: skip
     """Resolve one particle's step from (x0, y0, z0) to the predicted (px, py, pz) [m] against every collider.
 
-    Per collider, in scene order: the step is swept in the collider's frame (``_sweep``); on contact
+    Per collider, in scene order: the step is swept in the collider's frame (``sweep``); on contact
     the relative velocity ``v - v_surface`` loses its component into the collider, and Coulomb
     friction removes its tangential part entirely while ``|v_t| <= mu_s |dv_n|`` (sticking, with
     this step's tangential displacement undone so that a resting particle never creeps) or by
@@ -112,7 +112,7 @@ def resolve_contact(
     for c in range(kind.shape[0]):
         ax, ay, az = to_local(pose_in[c], x0, y0, z0)
         bx, by, bz = to_local(pose_out[c], px, py, pz)
-        bx, by, bz, nx, ny, nz, touching = _sweep(kind[c], params[c], data, thickness[c], ax, ay, az, bx, by, bz)
+        bx, by, bz, nx, ny, nz, touching = sweep(kind[c], params[c], data, thickness[c], ax, ay, az, bx, by, bz)
         if not touching:
             continue
         px, py, pz = to_world(pose_out[c], bx, by, bz)

@@ -9,9 +9,11 @@ from clothsim.core.types import FloatArray, IndexArray, Vec3Array, frozen
 from clothsim.geometry.colliders import ColliderBase, pack_colliders
 from clothsim.geometry.material_frame import material_coordinates, rest_shape_matrices
 from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
+from clothsim.geometry.sdf import COLLIDER_PARAM_WIDTH
 from clothsim.geometry.stencil import Springs
-from clothsim.geometry.topology import colour_groups, edge_quads
+from clothsim.geometry.topology import colour_groups, edge_quads, feature_owners
 from clothsim.sim.bending import fibre_elements, hinge_angle_to_warp, hinge_weights
+from clothsim.sim.bodies import BODY_STATE_WIDTH, BodyBase
 from clothsim.sim.forces import Force, pack_forces
 from clothsim.sim.material import Material
 
@@ -70,6 +72,22 @@ class Model:
         force_params: Packed parameters, shape (force_count, FORCE_PARAM_WIDTH).
         force_gusts: Gust modes of every wind, shape (G, GUST_WIDTH).
         grid_resolution: ``(nx, ny)`` when the cloth is a grid, else None.
+        edges: Every mesh edge once, (a, b) with a < b, shape (E, 2), int32.
+        triangle_edges: The edge from corner c to corner c + 1 of each triangle, shape (T, 3), int32.
+        vertex_owner, edge_owner: The triangle through which each vertex and edge takes part in
+            self-collision pairs, shapes (particle_count,) and (E,), int32 (``feature_owners``).
+        mean_edge_length: Mean rest edge length [m].
+        self_collision: Whether the cloth is kept from passing through itself (``clothsim.sim.self_collision``).
+        thickness: The cloth's thickness [m]: layers are kept this far apart, bodies half of it.
+        self_friction: Coulomb coefficient between layers of the cloth [-].
+        bodies: The rigid bodies in scene order (``clothsim.sim.bodies``).
+        body_kind: Shape kind of each body (sphere or box), shape (body_count,), int32.
+        body_params: Shape parameters in the body frame, shape (body_count, COLLIDER_PARAM_WIDTH).
+        body_mass: Masses [kg], shape (body_count,).
+        body_inertia: Principal moments of inertia [kg m^2] on the body axes, shape (body_count, 3).
+        body_friction: Coulomb coefficients [-], shape (body_count,).
+        body_restitution: Coefficients of restitution [-], shape (body_count,).
+        body_initial: x [m], q, v [m/s], w [rad/s] at t = 0, shape (body_count, BODY_STATE_WIDTH).
     """
 
     x_rest: Vec3Array
@@ -116,6 +134,22 @@ class Model:
     force_params: FloatArray
     force_gusts: FloatArray
     grid_resolution: tuple[int, int] | None
+    edges: IndexArray
+    triangle_edges: IndexArray
+    vertex_owner: IndexArray
+    edge_owner: IndexArray
+    mean_edge_length: float
+    self_collision: bool
+    thickness: float
+    self_friction: float
+    bodies: tuple[BodyBase, ...]
+    body_kind: IndexArray
+    body_params: FloatArray
+    body_mass: FloatArray
+    body_inertia: FloatArray
+    body_friction: FloatArray
+    body_restitution: FloatArray
+    body_initial: FloatArray
 
     @property
     def particle_count(self) -> int:
@@ -132,6 +166,10 @@ class Model:
     @property
     def bend_count(self) -> int:
         return len(self.bend_element)
+
+    @property
+    def body_count(self) -> int:
+        return len(self.bodies)
 
     @property
     def continuum(self) -> bool:
@@ -158,6 +196,10 @@ def build_model(
     material: Material | None = None,
     continuum: bool = False,
     corner_uv: npt.ArrayLike | None = None,
+    self_collision: bool = False,
+    thickness: float = 0.003,
+    self_friction: float = 0.3,
+    bodies: tuple[BodyBase, ...] = (),
 ) -> Model:
     """Validate the inputs once and freeze them into a Model.
 
@@ -175,6 +217,10 @@ def build_model(
         continuum: Add the membrane and bending energies of ``material`` on the mesh's triangles.
         corner_uv: Texture coordinates of each triangle corner, shape (T, 3, 2), whose u gives the warp;
             default: the mesh's per-vertex uv.
+        self_collision: Keep the cloth from passing through itself.
+        thickness: The cloth's thickness [m], > 0.
+        self_friction: Coulomb coefficient between layers [-], >= 0.
+        bodies: Rigid bodies, coupled both ways with the cloth.
 
     Raises:
         ValueError: An input is out of range or not finite.
@@ -202,6 +248,10 @@ def build_model(
     if pinned_idx.size and (pinned_idx.min() < 0 or pinned_idx.max() >= count):
         raise ValueError("pinned indices must lie in 0..particle_count-1")
 
+    if not (np.isfinite(thickness) and thickness > 0.0):
+        raise ValueError(f"cloth thickness must be finite and > 0 [m], got {thickness}")
+    if not (np.isfinite(self_friction) and self_friction >= 0.0):
+        raise ValueError(f"self-collision friction must be finite and >= 0, got {self_friction}")
     if continuum and material is None:
         raise ValueError("a continuum cloth needs a material")
 
@@ -212,6 +262,9 @@ def build_model(
     packed = pack_colliders(tuple(colliders))
     elastic = _continuum_terms(mesh, material, corner_uv) if continuum else _no_continuum_terms(count)
     force_kind, force_params, force_gusts = pack_forces(tuple(forces))
+    edges, triangle_edges, vertex_owner, edge_owner = feature_owners(mesh.triangles, count)
+    edge_length = np.linalg.norm(mesh.x[edges[:, 1]] - mesh.x[edges[:, 0]], axis=1)
+    bodies = tuple(bodies)
     return Model(
         x_rest=mesh.x,
         mass=frozen(mass_all, np.float64),
@@ -248,6 +301,22 @@ def build_model(
         force_params=frozen(force_params, np.float64),
         force_gusts=frozen(force_gusts, np.float64),
         grid_resolution=mesh.grid_resolution,
+        edges=frozen(edges, np.int32),
+        triangle_edges=frozen(triangle_edges, np.int32),
+        vertex_owner=frozen(vertex_owner, np.int32),
+        edge_owner=frozen(edge_owner, np.int32),
+        mean_edge_length=float(edge_length.mean()) if edge_length.size else 0.0,
+        self_collision=bool(self_collision),
+        thickness=float(thickness),
+        self_friction=float(self_friction),
+        bodies=bodies,
+        body_kind=frozen(np.array([b.kind for b in bodies], dtype=np.int32), np.int32),
+        body_params=frozen(np.array([b.shape_params() for b in bodies]).reshape(-1, COLLIDER_PARAM_WIDTH), np.float64),
+        body_mass=frozen(np.array([b.mass for b in bodies], dtype=np.float64), np.float64),
+        body_inertia=frozen(np.array([b.inertia() for b in bodies]).reshape(-1, 3), np.float64),
+        body_friction=frozen(np.array([b.friction for b in bodies], dtype=np.float64), np.float64),
+        body_restitution=frozen(np.array([b.restitution for b in bodies], dtype=np.float64), np.float64),
+        body_initial=frozen(np.array([b.initial_state() for b in bodies]).reshape(-1, BODY_STATE_WIDTH), np.float64),
     )
 
 

@@ -5,6 +5,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from clothsim.geometry.colliders import ColliderBase
+from clothsim.sim.bodies import BodyBase
 
 
 @dataclass(frozen=True)
@@ -20,6 +21,8 @@ class Trajectory:
         scene: The fully resolved scene as TOML text.
         colliders_x: Each collider's centre [m] at each state, shape (frames + 1, C, 3).
         colliders_q: Each collider's orientation as a unit quaternion (w, x, y, z), shape (frames + 1, C, 4).
+        bodies_x: Each rigid body's centre of mass [m] at each state, shape (frames + 1, B, 3).
+        bodies_q: Each rigid body's orientation (w, x, y, z), shape (frames + 1, B, 4).
     """
 
     x: np.ndarray
@@ -30,6 +33,8 @@ class Trajectory:
     scene: str
     colliders_x: np.ndarray
     colliders_q: np.ndarray
+    bodies_x: np.ndarray
+    bodies_q: np.ndarray
 
     @property
     def frame_count(self) -> int:
@@ -39,19 +44,21 @@ class Trajectory:
 
 @dataclass(frozen=True)
 class ColliderShape:
-    """One collider's surface in its own frame; its pose per frame is in the trajectory.
+    """One collider's or rigid body's surface in its own frame; its pose per frame is in the trajectory.
 
     Attributes:
-        name: A name unique in the run, e.g. ``sphere_0``.
-        vertices: Surface vertices in the collider's frame [m], shape (V, 3).
+        name: A name unique in the run, e.g. ``sphere_0`` or ``body_sphere_0``.
+        vertices: Surface vertices in the shape's frame [m], shape (V, 3).
         triangles: Counter-clockwise seen from outside, shape (T, 3), int32.
-        index: Column of ``colliders_x`` and ``colliders_q`` in the trajectory.
+        index: Column of ``colliders_x`` and ``colliders_q`` (or of ``bodies_x`` and ``bodies_q``) in the trajectory.
+        body: Whether the shape is a rigid body.
     """
 
     name: str
     vertices: np.ndarray
     triangles: np.ndarray
     index: int
+    body: bool = False
 
 
 @dataclass(frozen=True)
@@ -62,7 +69,7 @@ class Animation:
         name: The scene's name.
         trajectory: The cloth's frames and the colliders' poses.
         fps: Frames per second [1/s].
-        colliders: The colliders' surfaces, scene order.
+        colliders: The colliders' surfaces, scene order, then the rigid bodies'.
     """
 
     name: str
@@ -70,32 +77,45 @@ class Animation:
     fps: float
     colliders: tuple[ColliderShape, ...]
 
+    def shape_x(self, shape: ColliderShape) -> np.ndarray:
+        """Return the shape's centre [m] at every state, shape (frames + 1, 3)."""
+        return (self.trajectory.bodies_x if shape.body else self.trajectory.colliders_x)[:, shape.index]
+
+    def shape_q(self, shape: ColliderShape) -> np.ndarray:
+        """Return the shape's orientation (w, x, y, z) at every state, shape (frames + 1, 4)."""
+        return (self.trajectory.bodies_q if shape.body else self.trajectory.colliders_q)[:, shape.index]
+
     @property
     def is_static(self) -> list[bool]:
-        """Per collider: True when it never moves during the run."""
-        t = self.trajectory
+        """Per shape: True when it never moves during the run."""
         return [
             bool(
-                np.ptp(t.colliders_x[:, c.index], axis=0).max(initial=0.0) == 0.0
-                and np.ptp(t.colliders_q[:, c.index], axis=0).max(initial=0.0) == 0.0
+                np.ptp(self.shape_x(c), axis=0).max(initial=0.0) == 0.0
+                and np.ptp(self.shape_q(c), axis=0).max(initial=0.0) == 0.0
             )
             for c in self.colliders
         ]
 
     def collider_world(self, shape: ColliderShape, frame: int) -> np.ndarray:
-        """Return the collider's vertices in the world at ``frame`` [m], shape (V, 3)."""
+        """Return the shape's vertices in the world at ``frame`` [m], shape (V, 3)."""
         from scipy.spatial.transform import Rotation
 
-        w, x, y, z = self.trajectory.colliders_q[frame, shape.index]
+        w, x, y, z = self.shape_q(shape)[frame]
         rotation = Rotation.from_quat([x, y, z, w]).as_matrix()
-        return shape.vertices @ rotation.T + self.trajectory.colliders_x[frame, shape.index]
+        return shape.vertices @ rotation.T + self.shape_x(shape)[frame]
 
 
-def shapes_of(colliders: tuple[ColliderBase, ...], kinds: list[str]) -> tuple[ColliderShape, ...]:
-    """Return the surfaces of a scene's colliders, named ``<type>_<k>``."""
+def shapes_of(
+    colliders: tuple[ColliderBase, ...], kinds: list[str], bodies: tuple[BodyBase, ...] = (), body_kinds: list[str] = ()
+) -> tuple[ColliderShape, ...]:
+    """Return the surfaces of a scene's colliders, named ``<type>_<k>``, then of its bodies, ``body_<type>_<k>``."""
     shapes = []
     for k, (collider, kind) in enumerate(zip(colliders, kinds)):
         vertices, triangles = collider.surface()
         shapes.append(ColliderShape(name=f"{kind}_{k}", vertices=np.asarray(vertices, float),
                                     triangles=np.asarray(triangles, np.int32), index=k))  # fmt: skip
+    for k, (body, kind) in enumerate(zip(bodies, body_kinds)):
+        vertices, triangles = body.surface()
+        shapes.append(ColliderShape(name=f"body_{kind}_{k}", vertices=np.asarray(vertices, float),
+                                    triangles=np.asarray(triangles, np.int32), index=k, body=True))  # fmt: skip
     return tuple(shapes)

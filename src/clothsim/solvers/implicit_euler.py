@@ -7,6 +7,7 @@ import numpy as np
 from numba import njit, prange
 from scipy.sparse.linalg import spsolve
 
+from clothsim.sim.collision import CollisionPass
 from clothsim.sim.contacts import resolve_contact
 from clothsim.sim.elastic import elastic_energy, elastic_forces
 from clothsim.sim.forces import external_force
@@ -58,6 +59,7 @@ class SolverImplicitEuler:
     cg_iterations: int = 100
     cg_tolerance: float = 1e-4
     _workspace: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    collisions: CollisionPass = field(default_factory=CollisionPass, init=False, repr=False, compare=False)
 
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
         work = self._workspace_for(model)
@@ -110,6 +112,7 @@ class SolverImplicitEuler:
         _finish(state_in.x, x, state_out.v, model.inv_mass, dt, model.collider_kind, model.collider_params,
                 model.collider_data, state_in.collider_pose, state_out.collider_pose, model.collider_thickness,
                 model.collider_friction)  # fmt: skip
+        self.collisions.apply(model, state_in, state_out, dt)
 
     def residual(self, model: Model) -> float:
         """Return the last step's relative Newton residual ``|grad Phi| / |M g|`` [-] before contact."""

@@ -1,11 +1,12 @@
 """The original cloth algorithm: position relaxation towards the draped rest state."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
 from numba import njit, prange
 
+from clothsim.sim.collision import CollisionPass
 from clothsim.sim.contacts import project_out
 from clothsim.sim.model import Model
 from clothsim.sim.stability import largest_eigenvalue
@@ -40,6 +41,7 @@ class SolverRelaxation:
     name: ClassVar[str] = "relaxation"
     dynamic: ClassVar[bool] = False
     default_model: ClassVar[str] = "springs"
+    collisions: CollisionPass = field(default_factory=CollisionPass, init=False, repr=False, compare=False)
 
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
         state_out.t = state_in.t + dt
@@ -50,6 +52,7 @@ class SolverRelaxation:
             model.collider_kind, model.collider_params, model.collider_data, state_out.collider_pose,
             model.collider_thickness, self.gravity_step, self.small_amount,
         )  # fmt: skip
+        self.collisions.apply(model, state_in, state_out, dt, dynamic=False)
 
     def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
         """Warn when ``small_amount`` exceeds the Jacobi limit ``2 / lambda_max``, and about ignored forces."""

@@ -1,11 +1,12 @@
 """Symplectic (semi-implicit) Euler: explicit spring dynamics in SI units."""
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
 from numba import njit, prange
 
+from clothsim.sim.collision import CollisionPass
 from clothsim.sim.contacts import resolve_contact
 from clothsim.sim.elastic import continuum_force
 from clothsim.sim.forces import external_force
@@ -40,6 +41,8 @@ class SolverSymplecticEuler:
     dynamic: ClassVar[bool] = True
     default_model: ClassVar[str] = "springs"
 
+    collisions: CollisionPass = field(default_factory=CollisionPass, init=False, repr=False, compare=False)
+
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
         state_out.t = state_in.t + dt
         update_collider_poses(model, state_out)
@@ -54,6 +57,7 @@ class SolverSymplecticEuler:
             state_in.collider_pose, state_out.collider_pose, model.collider_thickness, model.collider_friction,
             model.damping, state_in.t, dt,
         )  # fmt: skip
+        self.collisions.apply(model, state_in, state_out, dt)
 
     def stable_time_step(self, model: Model) -> float:
         """Return ``2 / omega_max`` [s] of the rest-state elastic terms (inf without any)."""

@@ -7,6 +7,7 @@ import numpy as np
 from numba import njit, prange
 
 from clothsim.sim.bending import bend_vector
+from clothsim.sim.collision import CollisionPass
 from clothsim.sim.contacts import resolve_contact
 from clothsim.sim.elastic import corner_row
 from clothsim.sim.forces import external_force
@@ -52,6 +53,7 @@ class SolverXPBD:
 
     iterations: int = 1
     _workspace: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+    collisions: CollisionPass = field(default_factory=CollisionPass, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if self.iterations < 1:
@@ -75,6 +77,7 @@ class SolverXPBD:
             model.damping, state_in.t, dt, self.iterations,
         )  # fmt: skip
         work["last_residual"] = float(work["residual"].max()) if work["residual"].size else 0.0
+        self.collisions.apply(model, state_in, state_out, dt)
 
     def residual(self, model: Model) -> float:
         """Return the last step's largest stretch-constraint residual ``|C + lambda / K|`` in strain [-]."""

@@ -1,0 +1,465 @@
+"""Rigid bodies: spheres and boxes that fall, hit the colliders and each other, and push the cloth and are pushed back.
+
+A body's state is its centre x [m], orientation q (unit quaternion w, x, y, z, body frame to world),
+velocity v [m/s] and angular velocity w [rad/s] (world axes). Per step (``advance_bodies``), symplectic
+Euler: ``v += dt g``, ``x += dt v``; the angular momentum ``L = R I R^T w`` is kept (torque-free
+motion) and ``q`` turns by ``dt w``. Contacts are then resolved by sequential impulses (Mirtich 1996,
+"Impulse-based dynamic simulation of rigid body systems"; Catto 2005, "Iterative dynamics with temporal
+coherence") at each contact point with normal n and offset r from the centre::
+
+    j_n = -(1 + e) (u . n) / (1/M + n . (I_w^-1 (r x n)) x r),  |j_t| <= mu j_n
+
+u the relative velocity of the contact points, e the restitution (applied only to impacts faster than
+what gravity adds in two steps, so that resting contact does not jitter), and the position pushed out
+along n. Against the colliders and each other, a sphere contacts at its nearest point and a box at 26
+points of its surface (corners, edge midpoints, face centres): boxes resting on other shapes by a face
+or an edge are resolved, a sharp collider point poking into a box face between them is not.
+
+The cloth meets the bodies particle by particle (``couple_cloth``): each particle's step is swept in the
+body's frame (no tunnelling), the particle is kept ``thickness / 2`` off the surface, and the impulse
+it receives, with the effective mass of particle and body, is taken from the body: what the cloth
+receives, the body loses, so linear momentum balances to round-off.
+"""
+
+from dataclasses import dataclass
+from typing import ClassVar
+
+import numpy as np
+from numba import njit
+
+from clothsim.core.linalg import quaternion_from_matrix, rotation_matrix_xyz
+from clothsim.core.types import FloatArray
+from clothsim.geometry import sdf
+from clothsim.geometry.collider_meshes import collider_surface
+from clothsim.geometry.colliders import Vec3
+from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
+from clothsim.sim.contacts import sweep
+
+BODY_STATE_WIDTH = 13
+"""Floats per body of ``Model.body_initial``: x [m], q (w, x, y, z), v [m/s], w [rad/s]."""
+CONTACT_ITERATIONS = 4  # sequential-impulse sweeps over the bodies' contacts per step
+
+
+@dataclass(frozen=True, kw_only=True)
+class BodyBase:
+    """What every rigid body has.
+
+    Attributes:
+        center: Centre of mass at t = 0 [m].
+        rotation: Orientation at t = 0, rotations about x, then y, then z [deg].
+        mass: Mass [kg], > 0.
+        velocity: Velocity at t = 0 [m/s].
+        angular_velocity: Angular velocity at t = 0 [rad/s], world axes.
+        friction: Coulomb coefficient [-] against the cloth; against colliders and other bodies the
+            geometric mean of both coefficients.
+        restitution: Coefficient of restitution [-] of impacts with colliders and bodies (0: no bounce).
+    """
+
+    center: Vec3 = (0.0, 0.0, 1.0)
+    rotation: Vec3 = (0.0, 0.0, 0.0)
+    mass: float = 1.0
+    velocity: Vec3 = (0.0, 0.0, 0.0)
+    angular_velocity: Vec3 = (0.0, 0.0, 0.0)
+    friction: float = 0.3
+    restitution: float = 0.2
+    kind: ClassVar[int]
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.mass) and self.mass > 0.0):
+            raise ValueError(f"body mass must be finite and > 0 [kg], got {self.mass}")
+
+    def shape_params(self) -> FloatArray:
+        """Return the shape's parameters for ``shape_sdf``, shape (COLLIDER_PARAM_WIDTH,)."""
+        raise NotImplementedError
+
+    def inertia(self) -> FloatArray:
+        """Return the principal moments of inertia about the centre [kg m^2], body axes, shape (3,)."""
+        raise NotImplementedError
+
+    def surface(self) -> tuple[np.ndarray, np.ndarray]:
+        """Return a triangle mesh of the body in its own frame: (vertices (V, 3) [m], triangles (T, 3))."""
+        return collider_surface(self.kind, self.shape_params())
+
+    def initial_state(self) -> FloatArray:
+        """Return x, q, v, w at t = 0, shape (BODY_STATE_WIDTH,)."""
+        q = quaternion_from_matrix(rotation_matrix_xyz(self.rotation))
+        return np.concatenate([self.center, q, self.velocity, self.angular_velocity]).astype(np.float64)
+
+
+def _row(*values: float) -> FloatArray:
+    out = np.zeros(sdf.COLLIDER_PARAM_WIDTH)
+    out[: len(values)] = values
+    return out
+
+
+@dataclass(frozen=True, kw_only=True)
+class BodySphere(BodyBase):
+    """A solid sphere of uniform density."""
+
+    radius: float = 0.1
+    kind: ClassVar[int] = sdf.KIND_SPHERE
+
+    def shape_params(self):
+        return _row(self.radius)
+
+    def inertia(self):
+        return np.full(3, 0.4 * self.mass * self.radius**2)
+
+
+@dataclass(frozen=True, kw_only=True)
+class BodyBox(BodyBase):
+    """A solid box of uniform density; ``size`` [m] are its full edge lengths along its own axes."""
+
+    size: Vec3 = (0.2, 0.2, 0.2)
+    kind: ClassVar[int] = sdf.KIND_BOX
+
+    def shape_params(self):
+        return _row(*(0.5 * np.asarray(self.size, dtype=np.float64)))
+
+    def inertia(self):
+        a, b, c = np.asarray(self.size, dtype=np.float64) ** 2
+        return self.mass / 12.0 * np.array([b + c, a + c, a + b])
+
+
+BODIES: dict[str, type] = {"sphere": BodySphere, "box": BodyBox}
+
+
+def body_volume(kind: str, *, radius: float = 0.0, size: Vec3 = (0.0, 0.0, 0.0)) -> float:
+    """Return the volume [m^3] of a body type, for a mass given as a density."""
+    return 4.0 / 3.0 * np.pi * radius**3 if kind == "sphere" else float(np.prod(size))
+
+
+@njit(cache=True, inline="always")
+def _rotation(q, out):
+    """Write the row-major rotation matrix of the unit quaternion q = (w, x, y, z) into out[0:9]."""
+    w, x, y, z = q[0], q[1], q[2], q[3]
+    out[0], out[1], out[2] = 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)
+    out[3], out[4], out[5] = 2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)
+    out[6], out[7], out[8] = 2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)
+
+
+@njit(cache=True)
+def body_poses(x, q, v, w, pose):
+    """Write each body's pose row (POSE_WIDTH, ``clothsim.geometry.motion``) from its state."""
+    for b in range(x.shape[0]):
+        pose[b, 0:3] = x[b]
+        _rotation(q[b], pose[b, 3:12])
+        pose[b, 12:15] = v[b]
+        pose[b, 15:18] = w[b]
+
+
+@njit(cache=True, inline="always")
+def _world_inverse_inertia(pose, inertia, out):
+    """out = R diag(1 / I) R^T [1/(kg m^2)], shape (3, 3)."""
+    for i in range(3):
+        for j in range(3):
+            total = 0.0
+            for k in range(3):
+                total += pose[3 + 3 * i + k] * pose[3 + 3 * j + k] / inertia[k]
+            out[i, j] = total
+
+
+@njit(cache=True)
+def advance_bodies(x_in, q_in, v_in, w_in, x_out, q_out, v_out, w_out, inertia, gravity, dt, pose):
+    """Free motion over dt [s]: gravity, translation, and torque-free rotation keeping ``L = I_w w``.
+
+    ``pose`` (B, POSE_WIDTH) is scratch on entry and the bodies' new poses on return.
+    """
+    inverse = np.empty((3, 3))
+    for b in range(x_in.shape[0]):
+        for k in range(3):
+            v_out[b, k] = v_in[b, k] + dt * gravity[k]
+            x_out[b, k] = x_in[b, k] + dt * v_out[b, k]
+        # angular momentum at the start, L = R I R^T w
+        _rotation(q_in[b], pose[b, 3:12])
+        local = np.zeros(3)
+        for k in range(3):
+            for i in range(3):
+                local[k] += pose[b, 3 + 3 * i + k] * w_in[b, i]
+            local[k] *= inertia[b, k]
+        angular = np.zeros(3)
+        for i in range(3):
+            for k in range(3):
+                angular[i] += pose[b, 3 + 3 * i + k] * local[k]
+        # turn by dt w (exact exponential map of the start's w), then w = I_w^-1 L in the new pose
+        wx, wy, wz = w_in[b, 0] * dt, w_in[b, 1] * dt, w_in[b, 2] * dt
+        angle = np.sqrt(wx * wx + wy * wy + wz * wz)
+        s = np.sin(0.5 * angle) / angle if angle > 0.0 else 0.5
+        dw, dx, dy, dz = np.cos(0.5 * angle), s * wx, s * wy, s * wz
+        a0, a1, a2, a3 = q_in[b, 0], q_in[b, 1], q_in[b, 2], q_in[b, 3]
+        n0 = dw * a0 - dx * a1 - dy * a2 - dz * a3
+        n1 = dw * a1 + dx * a0 + dy * a3 - dz * a2
+        n2 = dw * a2 - dx * a3 + dy * a0 + dz * a1
+        n3 = dw * a3 + dx * a2 - dy * a1 + dz * a0
+        norm = np.sqrt(n0 * n0 + n1 * n1 + n2 * n2 + n3 * n3)
+        q_out[b, 0], q_out[b, 1], q_out[b, 2], q_out[b, 3] = n0 / norm, n1 / norm, n2 / norm, n3 / norm
+        pose[b, 0:3] = x_out[b]
+        _rotation(q_out[b], pose[b, 3:12])
+        _world_inverse_inertia(pose[b], inertia[b], inverse)
+        for i in range(3):
+            w_out[b, i] = inverse[i, 0] * angular[0] + inverse[i, 1] * angular[1] + inverse[i, 2] * angular[2]
+        pose[b, 12:15] = v_out[b]
+        pose[b, 15:18] = w_out[b]
+
+
+@njit(cache=True, inline="always")
+def _effective_inverse_mass(inverse, rx, ry, rz, nx, ny, nz):
+    """n . (I_w^-1 (r x n)) x r [1/kg]: the rotational part of a body's response at offset r along n."""
+    cx, cy, cz = ry * nz - rz * ny, rz * nx - rx * nz, rx * ny - ry * nx
+    ax = inverse[0, 0] * cx + inverse[0, 1] * cy + inverse[0, 2] * cz
+    ay = inverse[1, 0] * cx + inverse[1, 1] * cy + inverse[1, 2] * cz
+    az = inverse[2, 0] * cx + inverse[2, 1] * cy + inverse[2, 2] * cz
+    return cx * ax + cy * ay + cz * az
+
+
+@njit(cache=True, inline="always")
+def _apply_impulse(b, v, w, inverse, inv_mass, rx, ry, rz, jx, jy, jz):
+    """Add the impulse j [N s] applied at offset r [m] to body b's velocity and angular velocity."""
+    v[b, 0] += inv_mass * jx
+    v[b, 1] += inv_mass * jy
+    v[b, 2] += inv_mass * jz
+    tx, ty, tz = ry * jz - rz * jy, rz * jx - rx * jz, rx * jy - ry * jx
+    w[b, 0] += inverse[0, 0] * tx + inverse[0, 1] * ty + inverse[0, 2] * tz
+    w[b, 1] += inverse[1, 0] * tx + inverse[1, 1] * ty + inverse[1, 2] * tz
+    w[b, 2] += inverse[2, 0] * tx + inverse[2, 1] * ty + inverse[2, 2] * tz
+
+
+@njit(cache=True, inline="always")
+def _point_velocity(b, v, w, pose, px, py, pz):
+    rx, ry, rz = px - pose[b, 0], py - pose[b, 1], pz - pose[b, 2]
+    return (
+        v[b, 0] + w[b, 1] * rz - w[b, 2] * ry,
+        v[b, 1] + w[b, 2] * rx - w[b, 0] * rz,
+        v[b, 2] + w[b, 0] * ry - w[b, 1] * rx,
+    )
+
+
+@njit(cache=True)
+def _contact_points(kind, params, out):
+    """Write the body-frame points at which a body touches others (26 for a box, the centre for a sphere)."""
+    if kind == sdf.KIND_SPHERE:
+        out[0, 0] = out[0, 1] = out[0, 2] = 0.0
+        return 1
+    count = 0
+    for i in range(-1, 2):
+        for j in range(-1, 2):
+            for k in range(-1, 2):
+                if i == 0 and j == 0 and k == 0:
+                    continue
+                out[count, 0], out[count, 1], out[count, 2] = i * params[0], j * params[1], k * params[2]
+                count += 1
+    return count
+
+
+@njit(cache=True, inline="always")
+def _resolve_pair(a, b, v, w, inverse_a, inverse_b, inv_mass_a, inv_mass_b, px, py, pz, nx, ny, nz, depth,
+                  surface_vx, surface_vy, surface_vz, pose, x, friction, restitution, bounce_speed):  # fmt: skip
+    """One contact at world point p with normal n (towards a), ``depth`` [m] deep: impulses and push-out.
+
+    ``b < 0`` is a collider moving at ``surface_v`` [m/s]; ``a`` always a body.
+    """
+    rax, ray, raz = px - pose[a, 0], py - pose[a, 1], pz - pose[a, 2]
+    ux, uy, uz = _point_velocity(a, v, w, pose, px, py, pz)
+    k = inv_mass_a + _effective_inverse_mass(inverse_a, rax, ray, raz, nx, ny, nz)
+    rbx = rby = rbz = 0.0
+    if b >= 0:
+        rbx, rby, rbz = px - pose[b, 0], py - pose[b, 1], pz - pose[b, 2]
+        bx, by, bz = _point_velocity(b, v, w, pose, px, py, pz)
+        ux, uy, uz = ux - bx, uy - by, uz - bz
+        k += inv_mass_b + _effective_inverse_mass(inverse_b, rbx, rby, rbz, nx, ny, nz)
+    else:
+        ux, uy, uz = ux - surface_vx, uy - surface_vy, uz - surface_vz
+    # push out, shared by inverse mass
+    share = 1.0 if b < 0 else inv_mass_a / (inv_mass_a + inv_mass_b)
+    x[a, 0] += share * depth * nx
+    x[a, 1] += share * depth * ny
+    x[a, 2] += share * depth * nz
+    pose[a, 0:3] = x[a]
+    if b >= 0:
+        x[b, 0] -= (1.0 - share) * depth * nx
+        x[b, 1] -= (1.0 - share) * depth * ny
+        x[b, 2] -= (1.0 - share) * depth * nz
+        pose[b, 0:3] = x[b]
+    normal_speed = ux * nx + uy * ny + uz * nz
+    if normal_speed >= 0.0:
+        return
+    e = restitution if -normal_speed > bounce_speed else 0.0
+    j = -(1.0 + e) * normal_speed / k
+    _apply_impulse(a, v, w, inverse_a, inv_mass_a, rax, ray, raz, j * nx, j * ny, j * nz)
+    if b >= 0:
+        _apply_impulse(b, v, w, inverse_b, inv_mass_b, rbx, rby, rbz, -j * nx, -j * ny, -j * nz)
+    # Coulomb friction on the tangential velocity left before the normal impulse
+    tx, ty, tz = ux - normal_speed * nx, uy - normal_speed * ny, uz - normal_speed * nz
+    speed = np.sqrt(tx * tx + ty * ty + tz * tz)
+    if speed == 0.0:
+        return
+    tx, ty, tz = tx / speed, ty / speed, tz / speed
+    kt = inv_mass_a + _effective_inverse_mass(inverse_a, rax, ray, raz, tx, ty, tz)
+    if b >= 0:
+        kt += inv_mass_b + _effective_inverse_mass(inverse_b, rbx, rby, rbz, tx, ty, tz)
+    jt = min(speed / kt, friction * j)
+    _apply_impulse(a, v, w, inverse_a, inv_mass_a, rax, ray, raz, -jt * tx, -jt * ty, -jt * tz)
+    if b >= 0:
+        _apply_impulse(b, v, w, inverse_b, inv_mass_b, rbx, rby, rbz, jt * tx, jt * ty, jt * tz)
+
+
+@njit(cache=True)
+def collide_bodies(x, v, w, pose, kind, params, mass, inertia, friction, restitution, collider_kind, collider_params,
+                   collider_data, collider_pose, collider_thickness, collider_friction, gravity, dt):  # fmt: skip
+    """Resolve every body against the colliders and each other at the end of a step, in place.
+
+    Returns the number of contact points found in the first sweep.
+    """
+    count = x.shape[0]
+    inverse = np.empty((count, 3, 3))
+    points = np.empty((26, 3))
+    bounce_speed = 2.0 * dt * np.sqrt(gravity[0] ** 2 + gravity[1] ** 2 + gravity[2] ** 2)
+    contacts = 0
+    for sweep_index in range(CONTACT_ITERATIONS):
+        for b in range(count):
+            _world_inverse_inertia(pose[b], inertia[b], inverse[b])
+        for a in range(count):
+            point_count = _contact_points(kind[a], params[a], points)
+            radius = params[a, 0] if kind[a] == sdf.KIND_SPHERE else 0.0
+            # against the colliders
+            for c in range(collider_kind.shape[0]):
+                mu = np.sqrt(friction[a] * collider_friction[c, 1])
+                for i in range(point_count):
+                    px, py, pz = to_world(pose[a], points[i, 0], points[i, 1], points[i, 2])
+                    lx, ly, lz = to_local(collider_pose[c], px, py, pz)
+                    phi, nx, ny, nz = sdf.shape_sdf(collider_kind[c], collider_params[c], collider_data, lx, ly, lz)
+                    depth = collider_thickness[c] + radius - phi
+                    if depth <= 0.0:
+                        continue
+                    if sweep_index == 0:
+                        contacts += 1
+                    nx, ny, nz = to_world_direction(collider_pose[c], nx, ny, nz)
+                    cx, cy, cz = px - radius * nx, py - radius * ny, pz - radius * nz
+                    sx, sy, sz = surface_velocity(collider_pose[c], cx, cy, cz)
+                    _resolve_pair(a, -1, v, w, inverse[a], inverse[a], 1.0 / mass[a], 0.0, cx, cy, cz, nx, ny, nz,
+                                  depth, sx, sy, sz, pose, x, mu, restitution[a], bounce_speed)  # fmt: skip
+            # against the bodies after it: a's points in b's shape (and b's in a's, when b is a box)
+            for b in range(a + 1, count):
+                mu = np.sqrt(friction[a] * friction[b])
+                e = max(restitution[a], restitution[b])
+                for first, second in ((a, b), (b, a)):
+                    if first == b and kind[a] == sdf.KIND_SPHERE and kind[b] == sdf.KIND_SPHERE:
+                        continue  # sphere-sphere is symmetric: once is exact
+                    point_count = _contact_points(kind[first], params[first], points)
+                    radius = params[first, 0] if kind[first] == sdf.KIND_SPHERE else 0.0
+                    for i in range(point_count):
+                        px, py, pz = to_world(pose[first], points[i, 0], points[i, 1], points[i, 2])
+                        lx, ly, lz = to_local(pose[second], px, py, pz)
+                        phi, nx, ny, nz = sdf.shape_sdf(kind[second], params[second], collider_data, lx, ly, lz)
+                        depth = radius - phi
+                        if depth <= 0.0:
+                            continue
+                        if sweep_index == 0:
+                            contacts += 1
+                        nx, ny, nz = to_world_direction(pose[second], nx, ny, nz)
+                        cx, cy, cz = px - radius * nx, py - radius * ny, pz - radius * nz
+                        _resolve_pair(first, second, v, w, inverse[first], inverse[second], 1.0 / mass[first],
+                                      1.0 / mass[second], cx, cy, cz, nx, ny, nz, depth, 0.0, 0.0, 0.0, pose, x, mu,
+                                      e, bounce_speed)  # fmt: skip
+    for b in range(count):
+        pose[b, 12:15] = v[b]
+        pose[b, 15:18] = w[b]
+    return contacts
+
+
+@njit(cache=True)
+def couple_cloth(x_in, x_out, v_out, inv_mass, thickness, body_x, body_v, body_w, pose_in, pose_out, kind, params,
+                 data, mass, inertia, friction, dt):  # fmt: skip
+    """Cloth against bodies, particle by particle, with the reaction on the body (see the module docstring).
+
+    Returns the number of particles in contact.
+    """
+    gap = 0.5 * thickness
+    count = body_x.shape[0]
+    inverse = np.empty((count, 3, 3))
+    reach = np.empty(count)
+    for b in range(count):
+        _world_inverse_inertia(pose_out[b], inertia[b], inverse[b])
+        extent = (
+            params[b, 0]
+            if kind[b] == sdf.KIND_SPHERE
+            else np.sqrt(params[b, 0] ** 2 + params[b, 1] ** 2 + params[b, 2] ** 2)
+        )
+        sx, sy, sz = pose_out[b, 0] - pose_in[b, 0], pose_out[b, 1] - pose_in[b, 1], pose_out[b, 2] - pose_in[b, 2]
+        reach[b] = extent + gap + np.sqrt(sx * sx + sy * sy + sz * sz)
+    contacts = 0
+    for p in range(x_out.shape[0]):
+        wp = inv_mass[p]
+        if wp == 0.0:
+            continue
+        touched = False
+        for b in range(count):
+            px, py, pz = x_out[p, 0], x_out[p, 1], x_out[p, 2]
+            dx, dy, dz = px - pose_out[b, 0], py - pose_out[b, 1], pz - pose_out[b, 2]
+            ex, ey, ez = x_in[p, 0] - pose_out[b, 0], x_in[p, 1] - pose_out[b, 1], x_in[p, 2] - pose_out[b, 2]
+            if min(dx * dx + dy * dy + dz * dz, ex * ex + ey * ey + ez * ez) > (reach[b] + np.sqrt(
+                    (px - x_in[p, 0]) ** 2 + (py - x_in[p, 1]) ** 2 + (pz - x_in[p, 2]) ** 2)) ** 2:  # fmt: skip
+                continue
+            ax, ay, az = to_local(pose_in[b], x_in[p, 0], x_in[p, 1], x_in[p, 2])
+            bx, by, bz = to_local(pose_out[b], px, py, pz)
+            bx, by, bz, nx, ny, nz, touching = sweep(kind[b], params[b], data, gap, ax, ay, az, bx, by, bz)
+            if not touching:
+                continue
+            touched = True
+            px, py, pz = to_world(pose_out[b], bx, by, bz)
+            nx, ny, nz = to_world_direction(pose_out[b], nx, ny, nz)
+            x_out[p, 0], x_out[p, 1], x_out[p, 2] = px, py, pz
+            # relative velocity at the contact, and the pair's effective inverse mass along n
+            rx, ry, rz = px - nx * gap - body_x[b, 0], py - ny * gap - body_x[b, 1], pz - nz * gap - body_x[b, 2]
+            sx, sy, sz = _point_velocity(b, body_v, body_w, pose_out, px - nx * gap, py - ny * gap, pz - nz * gap)
+            ux, uy, uz = v_out[p, 0] - sx, v_out[p, 1] - sy, v_out[p, 2] - sz
+            normal_speed = ux * nx + uy * ny + uz * nz
+            if normal_speed >= 0.0:
+                continue
+            inv_body = 1.0 / mass[b]
+            k = wp + inv_body + _effective_inverse_mass(inverse[b], rx, ry, rz, nx, ny, nz)
+            j = -normal_speed / k
+            tx, ty, tz = ux - normal_speed * nx, uy - normal_speed * ny, uz - normal_speed * nz
+            speed = np.sqrt(tx * tx + ty * ty + tz * tz)
+            jtx = jty = jtz = 0.0
+            if speed > 0.0:
+                tx, ty, tz = tx / speed, ty / speed, tz / speed
+                kt = wp + inv_body + _effective_inverse_mass(inverse[b], rx, ry, rz, tx, ty, tz)
+                jt = min(speed / kt, friction[b] * j)
+                jtx, jty, jtz = -jt * tx, -jt * ty, -jt * tz
+            jx, jy, jz = j * nx + jtx, j * ny + jty, j * nz + jtz
+            v_out[p, 0] += wp * jx
+            v_out[p, 1] += wp * jy
+            v_out[p, 2] += wp * jz
+            # friction moves the particle with the surface over this step
+            x_out[p, 0] += dt * wp * jtx
+            x_out[p, 1] += dt * wp * jty
+            x_out[p, 2] += dt * wp * jtz
+            _apply_impulse(b, body_v, body_w, inverse[b], inv_body, rx, ry, rz, -jx, -jy, -jz)
+        contacts += touched
+    return contacts
+
+
+@njit(cache=True)
+def yield_bodies(x, inv_mass, thickness, body_x, pose, kind, params, data):
+    """Move each body back off the cloth particles left closer than ``thickness / 2`` to it (positions only).
+
+    After self-collision has shortened a step (``clothsim.sim.self_collision``), a particle pushed by a
+    body may not have followed it; the body then gives way instead of passing through the cloth. Its
+    velocity, and so the momentum exchanged in ``couple_cloth``, is unchanged.
+    """
+    gap = 0.5 * thickness
+    for p in range(x.shape[0]):
+        if inv_mass[p] == 0.0:
+            continue
+        for b in range(body_x.shape[0]):
+            lx, ly, lz = to_local(pose[b], x[p, 0], x[p, 1], x[p, 2])
+            phi, nx, ny, nz = sdf.shape_sdf(kind[b], params[b], data, lx, ly, lz)
+            if phi >= gap:
+                continue
+            nx, ny, nz = to_world_direction(pose[b], nx, ny, nz)
+            depth = gap - phi
+            body_x[b, 0] -= depth * nx
+            body_x[b, 1] -= depth * ny
+            body_x[b, 2] -= depth * nz
+            pose[b, 0:3] = body_x[b]

@@ -1,0 +1,69 @@
+"""The contacts every solver resolves after its own step: rigid bodies, cloth against bodies, cloth against itself."""
+
+import time
+
+from clothsim.sim.bodies import advance_bodies, body_poses, collide_bodies, couple_cloth, yield_bodies
+from clothsim.sim.model import Model
+from clothsim.sim.self_collision import SelfCollisionWorkspace, resolve_self_collisions
+from clothsim.sim.state import State
+
+
+class CollisionPass:
+    """Moves the bodies and resolves the contacts between bodies, colliders and cloth, after a solver's step.
+
+    Order within a step: the bodies move freely and are resolved against the colliders and each other
+    (``clothsim.sim.bodies``); the cloth's step is then resolved against the bodies, both ways; then the
+    cloth against itself (``clothsim.sim.self_collision``), whose step bound must see every other move;
+    last, a body the bound kept a particle from following gives way (``yield_bodies``).
+
+    Attributes:
+        self_contacts: Pairs of cloth features closer than the thickness in the last step.
+        body_contacts: Contact points of bodies with colliders and each other in the last step.
+        cloth_body_contacts: Cloth particles touching a body in the last step.
+        seconds: Wall time spent here [s] since the last ``take_seconds``.
+        steps: Steps since the last ``take_seconds``.
+    """
+
+    def __init__(self) -> None:
+        self._model: Model | None = None
+        self._self_work: SelfCollisionWorkspace | None = None
+        self.self_contacts = self.body_contacts = self.cloth_body_contacts = 0
+        self.seconds, self.steps = 0.0, 0
+
+    def apply(self, model: Model, state_in: State, state_out: State, dt: float, *, dynamic: bool = True) -> None:
+        """Advance the bodies of ``state_in`` by dt [s] into ``state_out`` and resolve every contact there."""
+        start = time.perf_counter()
+        if model.body_count:
+            advance_bodies(state_in.bodies_x, state_in.bodies_q, state_in.bodies_v, state_in.bodies_w,
+                           state_out.bodies_x, state_out.bodies_q, state_out.bodies_v, state_out.bodies_w,
+                           model.body_inertia, model.gravity, dt, state_out.body_pose)  # fmt: skip
+            self.body_contacts = collide_bodies(
+                state_out.bodies_x, state_out.bodies_v, state_out.bodies_w, state_out.body_pose, model.body_kind,
+                model.body_params, model.body_mass, model.body_inertia, model.body_friction, model.body_restitution,
+                model.collider_kind, model.collider_params, model.collider_data, state_out.collider_pose,
+                model.collider_thickness, model.collider_friction, model.gravity, dt,
+            )  # fmt: skip
+            self.cloth_body_contacts = couple_cloth(
+                state_in.x, state_out.x, state_out.v, model.inv_mass, model.thickness, state_out.bodies_x,
+                state_out.bodies_v, state_out.bodies_w, state_in.body_pose, state_out.body_pose, model.body_kind,
+                model.body_params, model.collider_data, model.body_mass, model.body_inertia, model.body_friction, dt,
+            )  # fmt: skip
+        if model.self_collision:
+            if self._model is not model:
+                self._model, self._self_work = model, SelfCollisionWorkspace(model.particle_count, model.triangle_count)
+            resolve_self_collisions(model, state_in.x, state_out.x, state_out.v, dt, self._self_work, dynamic=dynamic)
+            self.self_contacts = self._self_work.contacts
+            if model.body_count:
+                yield_bodies(state_out.x, model.inv_mass, model.thickness, state_out.bodies_x, state_out.body_pose,
+                             model.body_kind, model.body_params, model.collider_data)  # fmt: skip
+        if model.body_count:
+            body_poses(state_out.bodies_x, state_out.bodies_q, state_out.bodies_v, state_out.bodies_w,
+                       state_out.body_pose)  # fmt: skip
+        self.seconds += time.perf_counter() - start
+        self.steps += 1
+
+    def take_seconds(self) -> tuple[float, int]:
+        """Return ``(seconds, steps)`` since the last call, and start counting again."""
+        taken = self.seconds, self.steps
+        self.seconds, self.steps = 0.0, 0
+        return taken

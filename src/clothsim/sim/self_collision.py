@@ -1,0 +1,380 @@
+"""Cloth self-collision: layers kept ``thickness`` apart, with friction, and a step bound that forbids tunnelling.
+
+After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
+
+1. Broad phase: the triangles' bounding boxes, grown by half the search radius
+   ``r = thickness + max|x_out - x_in| / SAFE_FRACTION`` (capped), go into a spatial hash (Teschner et
+   al. 2003, "Optimized spatial hashing for collision detection of deformable objects"). Each vertex
+   and each edge is owned by one of its triangles, so every vertex-triangle and edge-edge pair that
+   shares no vertex is found exactly once, from the two owning triangles.
+2. Step bound: the distance d of every such pair closer than r at ``x_in`` bounds each of its
+   vertices' displacement over the step to ``SAFE_FRACTION * d`` (``r`` where no pair is near). A
+   point of a feature is a fixed convex combination of its vertices, so two features closer than d
+   can approach by at most ``2 SAFE_FRACTION d < d`` during the (linear) step: no vertex passes
+   through a triangle and no edge through an edge, hence no two triangles that share no vertex come
+   to intersect, whatever the speed (Wu, Kavan and Yuksel 2020, "A safe and fast repulsion method for
+   GPU-based cloth self collisions"). A state without intersections stays without them.
+3. Repulsion: pairs closer than ``thickness`` at ``x_out`` are pushed apart along the line between
+   their closest points to ``thickness`` (Gauss-Seidel, ``SELF_ITERATIONS`` sweeps), with weights
+   ``c_k`` (1 and minus the barycentric weights, or the edges' ``1 - s, s, -(1 - t), -t``) that sum
+   to zero, so linear momentum is kept; Coulomb friction removes up to ``friction`` times the push
+   from the pair's relative tangential motion over the step.
+4. The bound is applied last (displacements longer than it are shortened), then the velocities of
+   a dynamic solver change by ``dx / dt``.
+
+The bound limits how fast a vertex moves next to another layer: ``SAFE_FRACTION * thickness`` per
+step in a resting heap; and far from any other layer ``SAFE_FRACTION * SEARCH_CAP`` mean edges per step.
+"""
+
+import numpy as np
+from numba import njit, prange
+
+from clothsim.geometry.proximity import point_triangle_closest, segment_segment_closest
+
+SAFE_FRACTION = 0.4  # < 1/2: the share of a pair's distance each of its vertices may move in a step
+SEARCH_CAP = 2.0  # largest search radius beyond the thickness, in mean rest edge lengths
+SELF_ITERATIONS = 4  # Gauss-Seidel sweeps of the repulsion
+REPULSION_REACH = 0.25  # how far the repulsion may move a resting particle in one step, in thicknesses
+PAIR_VERTEX_TRIANGLE = 0
+PAIR_EDGE_EDGE = 1
+
+
+class SelfCollisionWorkspace:
+    """The arrays one cloth's self-collision reuses from step to step (grown, never shrunk).
+
+    Attributes:
+        contacts: Pairs closer than the thickness at the last step's end, before the repulsion.
+        pairs_found: Feature pairs within the search radius at the last step.
+    """
+
+    def __init__(self, particle_count: int, triangle_count: int) -> None:
+        self.lo = np.zeros((triangle_count, 3))
+        self.hi = np.zeros((triangle_count, 3))
+        self.table_size = max(64, 4 * triangle_count)
+        self.bucket_offset = np.zeros(self.table_size + 1, dtype=np.int64)
+        self.bucket_entry = np.zeros(triangle_count, dtype=np.int32)
+        self.triangle_cell = np.zeros((triangle_count, 3), dtype=np.int64)
+        self.found = np.zeros((triangle_count, 16, 3), dtype=np.int32)
+        self.count = np.zeros(triangle_count, dtype=np.int64)
+        self.pair_offset = np.zeros(triangle_count + 1, dtype=np.int64)
+        self.pairs = np.zeros((4 * triangle_count, 3), dtype=np.int32)
+        self.distance = np.zeros(4 * triangle_count)
+        self.active = np.zeros(4 * triangle_count, dtype=np.int64)
+        self.bound = np.zeros(particle_count)
+        self.reach = np.zeros(particle_count)
+        self.x_before = np.zeros((particle_count, 3))
+        self.contacts = 0
+        self.pairs_found = 0
+
+    def reserve(self, pair_count: int) -> None:
+        if pair_count > len(self.pairs):
+            size = int(1.5 * pair_count) + 1
+            self.pairs = np.zeros((size, 3), dtype=np.int32)
+            self.distance = np.zeros(size)
+            self.active = np.zeros(size, dtype=np.int64)
+
+
+def resolve_self_collisions(
+    model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorkspace, *, dynamic: bool
+) -> None:
+    """Apply the self-collision pass (module docstring) to the step ``x_in -> x_out`` [m], in place.
+
+    ``v_out`` [m/s] gains ``dx / dt`` for every change dx when ``dynamic``.
+    """
+    work.x_before[:] = x_out
+    _vertex_reach(x_in, x_out, model.inv_mass, REPULSION_REACH * model.thickness,
+                  SAFE_FRACTION * SEARCH_CAP * model.mean_edge_length, work.reach)  # fmt: skip
+    cell = _triangle_boxes(x_in, model.triangles, work.reach, SAFE_FRACTION, model.thickness, work.lo, work.hi)
+    _bin_triangles(work.lo, work.hi, work.lo.min(axis=0), cell, work.table_size, work.triangle_cell,
+                   work.bucket_offset, work.bucket_entry)  # fmt: skip
+    while True:
+        largest = _find_pairs(model.triangles, model.triangle_edges, model.edges, model.vertex_owner, model.edge_owner,
+                              x_in, work.lo, work.hi, work.triangle_cell, work.table_size, work.bucket_offset,
+                              work.bucket_entry, work.reach, SAFE_FRACTION, model.thickness, work.found,
+                              work.count)  # fmt: skip
+        if largest <= work.found.shape[1]:
+            break
+        work.found = np.zeros((model.triangle_count, int(1.5 * largest), 3), dtype=np.int32)
+    total = int(work.count.sum())
+    work.reserve(total)
+    _compact(work.found, work.count, work.pair_offset, work.pairs)
+    work.pairs_found = total
+    pairs = work.pairs[:total]
+    _pair_distances(pairs, model.triangles, model.edges, x_in, work.distance)
+    work.bound[:] = work.reach
+    _vertex_bounds(pairs, model.triangles, model.edges, work.distance, SAFE_FRACTION, work.bound)
+    work.contacts = _repel(pairs, model.triangles, model.edges, x_in, x_out, model.inv_mass, model.thickness,
+                           model.self_friction, work.active)  # fmt: skip
+    _apply_bound(x_in, x_out, v_out, work.x_before, work.bound, dt if dynamic else 0.0)
+
+
+@njit(cache=True, parallel=True)
+def _vertex_reach(x_in, x_out, inv_mass, slack, cap, reach):
+    """reach[p] = how far [m] particle p may move this step unless a pair bounds it: its move plus ``slack``, at most ``cap``."""
+    for p in prange(x_in.shape[0]):
+        if inv_mass[p] == 0.0:
+            reach[p] = 0.0
+            continue
+        dx, dy, dz = x_out[p, 0] - x_in[p, 0], x_out[p, 1] - x_in[p, 1], x_out[p, 2] - x_in[p, 2]
+        reach[p] = min(np.sqrt(dx * dx + dy * dy + dz * dz) + slack, cap)
+
+
+@njit(cache=True, inline="always")
+def _pad(reach, fraction, thickness, p):
+    """How far [m] beyond a feature with particle p pairs are looked for: half the thickness plus its reach / fraction."""
+    return 0.5 * thickness + reach[p] / fraction
+
+
+@njit(cache=True, parallel=True)
+def _triangle_boxes(x, triangles, reach, fraction, thickness, lo, hi):
+    """Bounding boxes of the triangles grown by their pads; return the hash cell size, the largest box side [m]."""
+    sides = np.zeros(triangles.shape[0])
+    for t in prange(triangles.shape[0]):
+        a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
+        pad = max(_pad(reach, fraction, thickness, a), _pad(reach, fraction, thickness, b),
+                  _pad(reach, fraction, thickness, c))  # fmt: skip
+        side = 0.0
+        for k in range(3):
+            lo[t, k] = min(x[a, k], x[b, k], x[c, k]) - pad
+            hi[t, k] = max(x[a, k], x[b, k], x[c, k]) + pad
+            side = max(side, hi[t, k] - lo[t, k])
+        sides[t] = side
+    return max(sides.max(), 1e-9) if sides.size else 1.0
+
+
+@njit(cache=True, inline="always")
+def _bucket(i, j, k, table_size):
+    return ((i * 73856093) ^ (j * 19349663) ^ (k * 83492791)) % table_size
+
+
+@njit(cache=True, inline="always")
+def _cell_of(value, origin, cell):
+    return np.int64(np.floor((value - origin) / cell))
+
+
+@njit(cache=True)
+def _bin_triangles(lo, hi, origin, cell, table_size, triangle_cell, bucket_offset, bucket_entry):
+    """Counting sort of the triangles into the hash buckets of the cells holding their boxes' centres."""
+    bucket_offset[:] = 0
+    for t in range(lo.shape[0]):
+        for k in range(3):
+            triangle_cell[t, k] = _cell_of(0.5 * (lo[t, k] + hi[t, k]), origin[k], cell)
+        bucket_offset[_bucket(triangle_cell[t, 0], triangle_cell[t, 1], triangle_cell[t, 2], table_size) + 1] += 1
+    for b in range(table_size):
+        bucket_offset[b + 1] += bucket_offset[b]
+    for t in range(lo.shape[0]):
+        b = _bucket(triangle_cell[t, 0], triangle_cell[t, 1], triangle_cell[t, 2], table_size)
+        bucket_entry[bucket_offset[b]] = t
+        bucket_offset[b] += 1
+    for b in range(table_size, 0, -1):  # the fill advanced every start by its bucket's size: shift back
+        bucket_offset[b] = bucket_offset[b - 1]
+    bucket_offset[0] = 0
+
+
+@njit(cache=True, inline="always")
+def _boxes_overlap(lo, hi, t, u):
+    return (lo[t, 0] <= hi[u, 0] and lo[u, 0] <= hi[t, 0] and lo[t, 1] <= hi[u, 1] and lo[u, 1] <= hi[t, 1]
+            and lo[t, 2] <= hi[u, 2] and lo[u, 2] <= hi[t, 2])  # fmt: skip
+
+
+@njit(cache=True, inline="always")
+def _point_near_box(x, v, lo, hi, u, pad):
+    return (lo[u, 0] - pad <= x[v, 0] <= hi[u, 0] + pad and lo[u, 1] - pad <= x[v, 1] <= hi[u, 1] + pad
+            and lo[u, 2] - pad <= x[v, 2] <= hi[u, 2] + pad)  # fmt: skip
+
+
+@njit(cache=True, inline="always")
+def _edge_pad(edges, e, reach, fraction, thickness):
+    return max(_pad(reach, fraction, thickness, edges[e, 0]), _pad(reach, fraction, thickness, edges[e, 1]))
+
+
+@njit(cache=True, inline="always")
+def _edges_near(x, edges, e, f, reach):
+    """Whether the boxes of edges e and f, one grown by ``reach`` [m], overlap."""
+    for k in range(3):
+        a0, a1 = x[edges[e, 0], k], x[edges[e, 1], k]
+        b0, b1 = x[edges[f, 0], k], x[edges[f, 1], k]
+        if min(a0, a1) - reach > max(b0, b1) or min(b0, b1) - reach > max(a0, a1):
+            return False
+    return True
+
+
+@njit(cache=True, inline="always")
+def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo, hi, reach, fraction,
+                   thickness, out, start, capacity):  # fmt: skip
+    """Count the feature pairs of triangles t and u that share no vertex; store them from row ``start`` of out."""
+    found = 0
+    for side in range(2):
+        first, second = (t, u) if side == 0 else (u, t)
+        # vertices owned by first against triangle second
+        for a in range(3):
+            v = triangles[first, a]
+            if vertex_owner[v] != first or v == triangles[second, 0] or v == triangles[second, 1] or (
+                    v == triangles[second, 2]) or not _point_near_box(x, v, lo, hi, second, _pad(reach, fraction, thickness, v)):  # fmt: skip
+                continue
+            if start + found < capacity:
+                out[start + found, 0], out[start + found, 1], out[start + found, 2] = PAIR_VERTEX_TRIANGLE, v, second
+            found += 1
+    # edges owned by t against edges owned by u
+    for a in range(3):
+        e = triangle_edges[t, a]
+        if edge_owner[e] != t:
+            continue
+        for b in range(3):
+            f = triangle_edges[u, b]
+            if edge_owner[f] != u:
+                continue
+            if (edges[e, 0] == edges[f, 0] or edges[e, 0] == edges[f, 1] or edges[e, 1] == edges[f, 0]
+                    or edges[e, 1] == edges[f, 1] or not _edges_near(x, edges, e, f, _edge_pad(edges, e, reach, fraction, thickness)
+                    + _edge_pad(edges, f, reach, fraction, thickness))):  # fmt: skip
+                continue
+            if start + found < capacity:
+                out[start + found, 0], out[start + found, 1], out[start + found, 2] = PAIR_EDGE_EDGE, e, f
+            found += 1
+    return found
+
+
+@njit(cache=True, parallel=True)
+def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo, hi, triangle_cell, table_size,
+                bucket_offset, bucket_entry, reach, fraction, thickness, found, count):  # fmt: skip
+    """Write the feature pairs of triangle t with every triangle u > t whose box overlaps into ``found[t]``.
+
+    A box is no wider than a cell, so overlapping boxes have their centres in neighbouring cells.
+    ``count[t]`` is the number of pairs, also where it exceeds ``found``'s capacity (nothing is
+    written past it). Returns the largest count.
+    """
+    capacity = found.shape[1]
+    for t in prange(triangles.shape[0]):
+        t = np.int64(t)
+        total = 0
+        for di in range(-1, 2):
+            for dj in range(-1, 2):
+                for dk in range(-1, 2):
+                    i, j, k = triangle_cell[t, 0] + di, triangle_cell[t, 1] + dj, triangle_cell[t, 2] + dk
+                    b = _bucket(i, j, k, table_size)
+                    for entry in range(bucket_offset[b], bucket_offset[b + 1]):
+                        u = np.int64(bucket_entry[entry])
+                        if u <= t or triangle_cell[u, 0] != i or triangle_cell[u, 1] != j or triangle_cell[u, 2] != k:
+                            continue
+                        if _boxes_overlap(lo, hi, t, u):
+                            total += _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner,
+                                                    x, lo, hi, reach, fraction, thickness, found[t], total,
+                                                    capacity)  # fmt: skip
+        count[t] = total
+    return count.max() if count.size else 0
+
+
+@njit(cache=True, parallel=True)
+def _compact(found, count, offset, pairs):
+    """Concatenate the rows ``found[t, :count[t]]`` into ``pairs``; ``offset`` gets the running sums."""
+    offset[0] = 0
+    for t in range(count.shape[0]):
+        offset[t + 1] = offset[t] + count[t]
+    for t in prange(count.shape[0]):
+        for k in range(count[t]):
+            for c in range(3):
+                pairs[offset[t] + k, c] = found[t, k, c]
+
+
+@njit(cache=True, inline="always")
+def _stencil(pair, triangles, edges, x):
+    """The pair's four particles, weights c_k (sum 0) with ``sum c_k x_k`` = the gap vector, and its squared length."""
+    if pair[0] == PAIR_VERTEX_TRIANGLE:
+        v, tri = pair[1], pair[2]
+        i0, i1, i2, i3 = v, triangles[tri, 0], triangles[tri, 1], triangles[tri, 2]
+        d2, wa, wb, wc = point_triangle_closest(x[i0, 0], x[i0, 1], x[i0, 2], x[i1, 0], x[i1, 1], x[i1, 2],
+                                                x[i2, 0], x[i2, 1], x[i2, 2], x[i3, 0], x[i3, 1], x[i3, 2])  # fmt: skip
+        return i0, i1, i2, i3, 1.0, -wa, -wb, -wc, d2
+    e, f = pair[1], pair[2]
+    i0, i1, i2, i3 = edges[e, 0], edges[e, 1], edges[f, 0], edges[f, 1]
+    d2, s, t = segment_segment_closest(x[i0, 0], x[i0, 1], x[i0, 2], x[i1, 0], x[i1, 1], x[i1, 2],
+                                       x[i2, 0], x[i2, 1], x[i2, 2], x[i3, 0], x[i3, 1], x[i3, 2])  # fmt: skip
+    return i0, i1, i2, i3, 1.0 - s, s, t - 1.0, -t, d2
+
+
+@njit(cache=True, parallel=True)
+def _pair_distances(pairs, triangles, edges, x, distance):
+    for k in prange(pairs.shape[0]):
+        distance[k] = np.sqrt(_stencil(pairs[k], triangles, edges, x)[8])
+
+
+@njit(cache=True)
+def _vertex_bounds(pairs, triangles, edges, distance, fraction, bound):
+    """bound[i] = min(bound[i], fraction * the distance [m] of each pair involving vertex i)."""
+    for k in range(pairs.shape[0]):
+        d = fraction * distance[k]
+        if pairs[k, 0] == PAIR_VERTEX_TRIANGLE:
+            tri = pairs[k, 2]
+            i0, i1, i2, i3 = pairs[k, 1], triangles[tri, 0], triangles[tri, 1], triangles[tri, 2]
+        else:
+            i0, i1, i2, i3 = edges[pairs[k, 1], 0], edges[pairs[k, 1], 1], edges[pairs[k, 2], 0], edges[pairs[k, 2], 1]
+        bound[i0] = min(bound[i0], d)
+        bound[i1] = min(bound[i1], d)
+        bound[i2] = min(bound[i2], d)
+        bound[i3] = min(bound[i3], d)
+
+
+@njit(cache=True)
+def _repel(pairs, triangles, edges, x_in, x, inv_mass, thickness, friction, active):
+    """Push pairs closer than ``thickness`` apart, with friction (module docstring); return how many were."""
+    # the pairs near enough to matter; later sweeps visit only those
+    count = 0
+    contacts = 0
+    for k in range(pairs.shape[0]):
+        d2 = _stencil(pairs[k], triangles, edges, x)[8]
+        if d2 < 2.25 * thickness * thickness:
+            active[count] = k
+            count += 1
+            contacts += d2 < thickness * thickness
+    for _ in range(SELF_ITERATIONS):
+        for a in range(count):
+            i0, i1, i2, i3, c0, c1, c2, c3, d2 = _stencil(pairs[active[a]], triangles, edges, x)
+            if d2 >= thickness * thickness or d2 == 0.0:
+                continue
+            w0, w1, w2, w3 = inv_mass[i0], inv_mass[i1], inv_mass[i2], inv_mass[i3]
+            weight = c0 * c0 * w0 + c1 * c1 * w1 + c2 * c2 * w2 + c3 * c3 * w3
+            if weight == 0.0:
+                continue
+            d = np.sqrt(d2)
+            gx = c0 * x[i0, 0] + c1 * x[i1, 0] + c2 * x[i2, 0] + c3 * x[i3, 0]
+            gy = c0 * x[i0, 1] + c1 * x[i1, 1] + c2 * x[i2, 1] + c3 * x[i3, 1]
+            gz = c0 * x[i0, 2] + c1 * x[i1, 2] + c2 * x[i2, 2] + c3 * x[i3, 2]
+            nx, ny, nz = gx / d, gy / d, gz / d
+            push = thickness - d
+            # relative motion of the two closest points over the step, its tangential part
+            ux = uy = uz = 0.0
+            for i, c in ((i0, c0), (i1, c1), (i2, c2), (i3, c3)):
+                ux += c * (x[i, 0] - x_in[i, 0])
+                uy += c * (x[i, 1] - x_in[i, 1])
+                uz += c * (x[i, 2] - x_in[i, 2])
+            normal = ux * nx + uy * ny + uz * nz
+            tx, ty, tz = ux - normal * nx, uy - normal * ny, uz - normal * nz
+            slide = np.sqrt(tx * tx + ty * ty + tz * tz)
+            removed = min(1.0, friction * push / slide) if slide > 0.0 else 0.0
+            sx = (push * nx - removed * tx) / weight
+            sy = (push * ny - removed * ty) / weight
+            sz = (push * nz - removed * tz) / weight
+            for i, c, w in ((i0, c0, w0), (i1, c1, w1), (i2, c2, w2), (i3, c3, w3)):
+                x[i, 0] += c * w * sx
+                x[i, 1] += c * w * sy
+                x[i, 2] += c * w * sz
+    return contacts
+
+
+@njit(cache=True, parallel=True)
+def _apply_bound(x_in, x_out, v_out, x_before, bound, dt):
+    """Shorten every displacement to ``bound`` [m]; v += (x_out - x_before) / dt unless dt is 0."""
+    for p in prange(x_in.shape[0]):
+        dx, dy, dz = x_out[p, 0] - x_in[p, 0], x_out[p, 1] - x_in[p, 1], x_out[p, 2] - x_in[p, 2]
+        length = np.sqrt(dx * dx + dy * dy + dz * dz)
+        limit = bound[p]
+        if length > limit:
+            scale = limit / length
+            x_out[p, 0], x_out[p, 1], x_out[p, 2] = (
+                x_in[p, 0] + scale * dx,
+                x_in[p, 1] + scale * dy,
+                x_in[p, 2] + scale * dz,
+            )
+        if dt > 0.0:
+            for k in range(3):
+                v_out[p, k] += (x_out[p, k] - x_before[p, k]) / dt
