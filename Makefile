@@ -33,6 +33,7 @@ bench: $(BIN)/clothsim system
 	$(BIN)/python benchmarks/step.py
 	$(BIN)/python benchmarks/outputs.py
 	$(BIN)/python benchmarks/continuum.py
+	$(BIN)/python benchmarks/collision.py
 
 images: $(BIN)/clothsim system
 	$(BIN)/python scripts/render_readme_images.py

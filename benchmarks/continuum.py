@@ -15,7 +15,7 @@ from clothsim.sim.textile import measure_cantilever
 
 
 def steps_per_second(overrides: list[str], steps: int, dt: float) -> float:
-    sim = build_simulation(load_scene("sphere", overrides))
+    sim = build_simulation(load_scene("sphere", ["cloth.self_collision=false", *overrides]))  # the solvers alone
     state, out = sim.state, sim.state.copy()
     sim.solver.step(sim.model, state, out, dt)  # compile or load the kernels
     start = time.perf_counter()

@@ -37,6 +37,7 @@ from clothsim.io.schema import Scene
 from clothsim.io.trajectory import read_trajectory, write_trajectory
 from clothsim.io.writers import WRITERS
 from clothsim.render.preview import render_frames
+from clothsim.sim.contacts import count_touching
 from clothsim.sim.diagnostics import diagnose, largest_edge_strain
 from clothsim.sim.material import Material, spring_stiffness
 from clothsim.sim.model import Model, build_model
@@ -181,10 +182,11 @@ def run_scene(
     for warning in warnings:
         log(f"warning: {warning}")
     recording = _Recording(sim, scene)
-    metrics = _FrameMetrics(model, solver)
+    metrics = _FrameMetrics(model, solver, sim.substeps)
     if resume:
         recording.resume(out)
     compile_seconds = _warm_up(sim)
+    metrics.start()
 
     status, failure = "completed", None
     bar = _progress_bar(sim, recording.frame, enabled=progress)
@@ -196,7 +198,7 @@ def run_scene(
         try:
             for state in frames:
                 frame = recording.frame + 1
-                problem = diagnose(model, state)
+                problem = diagnose(model, state) or solver.collisions.runaway()
                 if problem:
                     remedy = warnings[0] if warnings else "increase solver.substeps or soften the springs"
                     message = f"simulation diverged at frame {frame} (t = {state.t:.4g} s): {problem}; {remedy}"
@@ -238,6 +240,7 @@ def run_scene(
     )  # fmt: skip
     report = _report(scene, sim, result, status, compile_seconds, failure)
     report["per_frame"] = metrics.report(first)
+    report["collision_share"] = metrics.collision_share()
     report["measurements"] = _measurements(scene, model, recording.state.x) if status == "completed" else []
     write_json(out / "run.json", report)
     if failure is not None:
@@ -305,26 +308,53 @@ def write_pathtraced(
 
 
 class _FrameMetrics:
-    """What each frame of this run ends with: the solver's residual and the cloth's largest strain."""
+    """What each frame of this run ends with: the solver's residual, the cloth's largest strain, its contacts,
+    and the wall time per step, of which collision (bodies and self-collision) took ``collision_seconds``."""
 
-    def __init__(self, model: Model, solver: Solver) -> None:
-        self.model, self.solver = model, solver
+    TOUCH_TOLERANCE = 1e-4  # [m]: a particle this close to its contact offset counts as touching
+
+    def __init__(self, model: Model, solver: Solver, substeps: int) -> None:
+        self.model, self.solver, self.substeps = model, solver, substeps
         self.edges = mesh_edges(model.triangles)
         self.rest_length = np.linalg.norm(model.x_rest[self.edges[:, 1]] - model.x_rest[self.edges[:, 0]], axis=1)
-        self.residual: list[float] = []
-        self.strain: list[float] = []
+        self.series: dict[str, list] = {name: [] for name in (
+            "largest_strain", "contacts", "body_contacts", "self_contacts", "step_seconds", "collision_seconds")}  # fmt: skip
+        if hasattr(solver, "residual"):
+            self.series["residual"] = []
+        self.last = time.perf_counter()
+
+    def start(self) -> None:
+        """Start timing the first frame, and drop the warm-up step's collision time."""
+        self.solver.collisions.take_seconds()
+        self.last = time.perf_counter()
 
     def add(self, state: State) -> None:
-        if hasattr(self.solver, "residual"):
-            self.residual.append(self.solver.residual(self.model))
-        self.strain.append(largest_edge_strain(state.x, self.edges, self.rest_length))
+        now = time.perf_counter()
+        model, collisions = self.model, self.solver.collisions
+        collision_seconds, steps = collisions.take_seconds()
+        values = {
+            "largest_strain": largest_edge_strain(state.x, self.edges, self.rest_length),
+            "contacts": count_touching(state.x, model.collider_kind, model.collider_params, model.collider_data,
+                                       state.collider_pose, model.collider_thickness, self.TOUCH_TOLERANCE),
+            "body_contacts": collisions.cloth_body_contacts,
+            "self_contacts": collisions.self_contacts,
+            "step_seconds": (now - self.last) / self.substeps,
+            "collision_seconds": collision_seconds / max(steps, 1),
+        }  # fmt: skip
+        if "residual" in self.series:
+            values["residual"] = self.solver.residual(self.model)
+        for name, value in values.items():
+            self.series[name].append(value)
+        self.last = now
 
     def report(self, first_frame: int) -> dict:
         """Return the series for run.json, from frame ``first_frame + 1`` on."""
-        series = {"first_frame": first_frame + 1, "largest_strain": self.strain}
-        if hasattr(self.solver, "residual"):
-            series["residual"] = self.residual
-        return series
+        return {"first_frame": first_frame + 1, **self.series}
+
+    def collision_share(self) -> float:
+        """Return the share of the step time spent in collision over the run [-]."""
+        total = sum(self.series["step_seconds"])
+        return sum(self.series["collision_seconds"]) / total if total > 0 else 0.0
 
 
 def _measurements(scene: Scene, model: Model, x: np.ndarray) -> list[dict]:
@@ -535,6 +565,8 @@ def _report(
         "spring_count": model.spring_count,
         "triangle_count": model.triangle_count,
         "collider_count": len(model.colliders),
+        "body_count": model.body_count,
+        "self_collision": model.self_collision,
         "frames": result.frames,
         "frames_requested": sim.frame_count,
         "resumed_from_frame": result.resumed_from,

@@ -5,13 +5,15 @@ velocity v [m/s] and angular velocity w [rad/s] (world axes). Per step (``advanc
 Euler: ``v += dt g``, ``x += dt v``; the angular momentum ``L = R I R^T w`` is kept (torque-free
 motion) and ``q`` turns by ``dt w``. Contacts are then resolved by sequential impulses (Mirtich 1996,
 "Impulse-based dynamic simulation of rigid body systems"; Catto 2005, "Iterative dynamics with temporal
-coherence") at each contact point with normal n and offset r from the centre::
+coherence") at each contact point with normal n and offset r from the centre, each sweep adding::
 
-    j_n = -(1 + e) (u . n) / (1/M + n . (I_w^-1 (r x n)) x r),  |j_t| <= mu j_n
+    dj_n = (u_target - u . n) / (1/M + n . (I_w^-1 (r x n)) x r)
 
-u the relative velocity of the contact points, e the restitution (applied only to impacts faster than
-what gravity adds in two steps, so that resting contact does not jitter), and the position pushed out
-along n. Against the colliders and each other, a sphere contacts at its nearest point and a box at 26
+to the point's accumulated normal impulse, kept >= 0, and cancelling the tangential slip with an
+accumulated friction impulse kept within ``|j_t| <= mu j_n``; u is the relative velocity of the
+contact points, and ``u_target = e`` times the approach speed (restitution e, applied only to impacts
+faster than what gravity adds in two steps, so that resting contact does not jitter). Then each body
+is pushed out along the normals. Against the colliders and each other, a sphere contacts at its nearest point and a box at 26
 points of its surface (corners, edge midpoints, face centres): boxes resting on other shapes by a face
 or an edge are resolved, a sharp collider point poking into a box face between them is not.
 
@@ -37,7 +39,8 @@ from clothsim.sim.contacts import sweep
 
 BODY_STATE_WIDTH = 13
 """Floats per body of ``Model.body_initial``: x [m], q (w, x, y, z), v [m/s], w [rad/s]."""
-CONTACT_ITERATIONS = 4  # sequential-impulse sweeps over the bodies' contacts per step
+CONTACT_ITERATIONS = 10  # sequential-impulse sweeps over the bodies' contacts per step
+SLOP = 1e-6  # [m]: contact points this far outside still take part, so resting contact is held at every point
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -251,56 +254,102 @@ def _contact_points(kind, params, out):
     return count
 
 
-@njit(cache=True, inline="always")
-def _resolve_pair(a, b, v, w, inverse_a, inverse_b, inv_mass_a, inv_mass_b, px, py, pz, nx, ny, nz, depth,
-                  surface_vx, surface_vy, surface_vz, pose, x, friction, restitution, bounce_speed):  # fmt: skip
-    """One contact at world point p with normal n (towards a), ``depth`` [m] deep: impulses and push-out.
+CONTACT_WIDTH = 12  # per contact: body a, body b (-1: collider c), point [m], normal, depth [m], mu, e, collider c
 
-    ``b < 0`` is a collider moving at ``surface_v`` [m/s]; ``a`` always a body.
+
+@njit(cache=True)
+def _find_contacts(x, pose, kind, params, friction, restitution, collider_kind, collider_params, collider_data,
+                   collider_pose, collider_thickness, collider_friction, out):  # fmt: skip
+    """Write every touching contact point (depth > -SLOP) into ``out`` rows (CONTACT_WIDTH); return the count.
+
+    The normal points towards body a; the point lies on the surface it pushes (a sphere's, or the other shape's).
     """
-    rax, ray, raz = px - pose[a, 0], py - pose[a, 1], pz - pose[a, 2]
+    points = np.empty((26, 3))
+    count = 0
+    for a in range(x.shape[0]):
+        point_count = _contact_points(kind[a], params[a], points)
+        radius = params[a, 0] if kind[a] == sdf.KIND_SPHERE else 0.0
+        # against the colliders
+        for c in range(collider_kind.shape[0]):
+            for i in range(point_count):
+                px, py, pz = to_world(pose[a], points[i, 0], points[i, 1], points[i, 2])
+                lx, ly, lz = to_local(collider_pose[c], px, py, pz)
+                phi, nx, ny, nz = sdf.shape_sdf(collider_kind[c], collider_params[c], collider_data, lx, ly, lz)
+                depth = collider_thickness[c] + radius - phi
+                if depth <= -SLOP:
+                    continue
+                nx, ny, nz = to_world_direction(collider_pose[c], nx, ny, nz)
+                row = out[count]
+                row[0], row[1] = a, -1
+                row[2], row[3], row[4] = px - radius * nx, py - radius * ny, pz - radius * nz
+                row[5], row[6], row[7], row[8] = nx, ny, nz, depth
+                row[9], row[10], row[11] = np.sqrt(friction[a] * collider_friction[c, 1]), restitution[a], c
+                count += 1
+        # against the bodies after it: a's points in b's shape, and b's in a's (once for two spheres)
+        for b in range(a + 1, x.shape[0]):
+            for side in range(2):
+                first, second = (a, b) if side == 0 else (b, a)
+                if side == 1 and kind[a] == sdf.KIND_SPHERE and kind[b] == sdf.KIND_SPHERE:
+                    continue
+                point_count = _contact_points(kind[first], params[first], points)
+                radius = params[first, 0] if kind[first] == sdf.KIND_SPHERE else 0.0
+                for i in range(point_count):
+                    px, py, pz = to_world(pose[first], points[i, 0], points[i, 1], points[i, 2])
+                    lx, ly, lz = to_local(pose[second], px, py, pz)
+                    phi, nx, ny, nz = sdf.shape_sdf(kind[second], params[second], collider_data, lx, ly, lz)
+                    depth = radius - phi
+                    if depth <= -SLOP:
+                        continue
+                    nx, ny, nz = to_world_direction(pose[second], nx, ny, nz)
+                    row = out[count]
+                    row[0], row[1] = first, second
+                    row[2], row[3], row[4] = px - radius * nx, py - radius * ny, pz - radius * nz
+                    row[5], row[6], row[7], row[8] = nx, ny, nz, depth
+                    row[9], row[10], row[11] = (
+                        np.sqrt(friction[a] * friction[b]),
+                        max(restitution[a], restitution[b]),
+                        -1,
+                    )
+                    count += 1
+    return count
+
+
+@njit(cache=True, inline="always")
+def _relative_velocity(contact, v, w, pose, collider_pose):
+    """Velocity [m/s] of body a's material at the contact point relative to the other side's."""
+    a, b = int(contact[0]), int(contact[1])
+    px, py, pz = contact[2], contact[3], contact[4]
     ux, uy, uz = _point_velocity(a, v, w, pose, px, py, pz)
-    k = inv_mass_a + _effective_inverse_mass(inverse_a, rax, ray, raz, nx, ny, nz)
-    rbx = rby = rbz = 0.0
     if b >= 0:
-        rbx, rby, rbz = px - pose[b, 0], py - pose[b, 1], pz - pose[b, 2]
         bx, by, bz = _point_velocity(b, v, w, pose, px, py, pz)
-        ux, uy, uz = ux - bx, uy - by, uz - bz
-        k += inv_mass_b + _effective_inverse_mass(inverse_b, rbx, rby, rbz, nx, ny, nz)
     else:
-        ux, uy, uz = ux - surface_vx, uy - surface_vy, uz - surface_vz
-    # push out, shared by inverse mass
-    share = 1.0 if b < 0 else inv_mass_a / (inv_mass_a + inv_mass_b)
-    x[a, 0] += share * depth * nx
-    x[a, 1] += share * depth * ny
-    x[a, 2] += share * depth * nz
-    pose[a, 0:3] = x[a]
+        bx, by, bz = surface_velocity(collider_pose[int(contact[11])], px, py, pz)
+    return ux - bx, uy - by, uz - bz
+
+
+@njit(cache=True, inline="always")
+def _pair_inverse_mass(contact, inverse, mass, pose, nx, ny, nz):
+    """The effective inverse mass [1/kg] of the contact along direction n."""
+    a, b = int(contact[0]), int(contact[1])
+    px, py, pz = contact[2], contact[3], contact[4]
+    k = 1.0 / mass[a] + _effective_inverse_mass(
+        inverse[a], px - pose[a, 0], py - pose[a, 1], pz - pose[a, 2], nx, ny, nz
+    )
     if b >= 0:
-        x[b, 0] -= (1.0 - share) * depth * nx
-        x[b, 1] -= (1.0 - share) * depth * ny
-        x[b, 2] -= (1.0 - share) * depth * nz
-        pose[b, 0:3] = x[b]
-    normal_speed = ux * nx + uy * ny + uz * nz
-    if normal_speed >= 0.0:
-        return
-    e = restitution if -normal_speed > bounce_speed else 0.0
-    j = -(1.0 + e) * normal_speed / k
-    _apply_impulse(a, v, w, inverse_a, inv_mass_a, rax, ray, raz, j * nx, j * ny, j * nz)
+        k += 1.0 / mass[b] + _effective_inverse_mass(inverse[b], px - pose[b, 0], py - pose[b, 1], pz - pose[b, 2],
+                                                     nx, ny, nz)  # fmt: skip
+    return k
+
+
+@njit(cache=True, inline="always")
+def _push(contact, v, w, inverse, mass, pose, jx, jy, jz):
+    """Apply the impulse j [N s] to body a at the contact point, and -j to body b."""
+    a, b = int(contact[0]), int(contact[1])
+    px, py, pz = contact[2], contact[3], contact[4]
+    _apply_impulse(a, v, w, inverse[a], 1.0 / mass[a], px - pose[a, 0], py - pose[a, 1], pz - pose[a, 2], jx, jy, jz)
     if b >= 0:
-        _apply_impulse(b, v, w, inverse_b, inv_mass_b, rbx, rby, rbz, -j * nx, -j * ny, -j * nz)
-    # Coulomb friction on the tangential velocity left before the normal impulse
-    tx, ty, tz = ux - normal_speed * nx, uy - normal_speed * ny, uz - normal_speed * nz
-    speed = np.sqrt(tx * tx + ty * ty + tz * tz)
-    if speed == 0.0:
-        return
-    tx, ty, tz = tx / speed, ty / speed, tz / speed
-    kt = inv_mass_a + _effective_inverse_mass(inverse_a, rax, ray, raz, tx, ty, tz)
-    if b >= 0:
-        kt += inv_mass_b + _effective_inverse_mass(inverse_b, rbx, rby, rbz, tx, ty, tz)
-    jt = min(speed / kt, friction * j)
-    _apply_impulse(a, v, w, inverse_a, inv_mass_a, rax, ray, raz, -jt * tx, -jt * ty, -jt * tz)
-    if b >= 0:
-        _apply_impulse(b, v, w, inverse_b, inv_mass_b, rbx, rby, rbz, jt * tx, jt * ty, jt * tz)
+        _apply_impulse(b, v, w, inverse[b], 1.0 / mass[b], px - pose[b, 0], py - pose[b, 1], pz - pose[b, 2],
+                       -jx, -jy, -jz)  # fmt: skip
 
 
 @njit(cache=True)
@@ -308,63 +357,77 @@ def collide_bodies(x, v, w, pose, kind, params, mass, inertia, friction, restitu
                    collider_data, collider_pose, collider_thickness, collider_friction, gravity, dt):  # fmt: skip
     """Resolve every body against the colliders and each other at the end of a step, in place.
 
-    Returns the number of contact points found in the first sweep.
+    Sequential impulses with accumulated, clamped totals per contact point (Catto 2005): the normal
+    impulse stays >= 0 (a point pushed too hard gives it back), the friction impulse within the
+    Coulomb cone ``|j_t| <= mu j_n``; then each body is pushed out along the normals by its depths.
+    Returns the number of contact points.
     """
     count = x.shape[0]
+    contacts = np.empty((26 * count * (collider_kind.shape[0] + count), CONTACT_WIDTH))
+    found = _find_contacts(x, pose, kind, params, friction, restitution, collider_kind, collider_params,
+                           collider_data, collider_pose, collider_thickness, collider_friction, contacts)  # fmt: skip
     inverse = np.empty((count, 3, 3))
-    points = np.empty((26, 3))
-    bounce_speed = 2.0 * dt * np.sqrt(gravity[0] ** 2 + gravity[1] ** 2 + gravity[2] ** 2)
-    contacts = 0
-    for sweep_index in range(CONTACT_ITERATIONS):
-        for b in range(count):
-            _world_inverse_inertia(pose[b], inertia[b], inverse[b])
-        for a in range(count):
-            point_count = _contact_points(kind[a], params[a], points)
-            radius = params[a, 0] if kind[a] == sdf.KIND_SPHERE else 0.0
-            # against the colliders
-            for c in range(collider_kind.shape[0]):
-                mu = np.sqrt(friction[a] * collider_friction[c, 1])
-                for i in range(point_count):
-                    px, py, pz = to_world(pose[a], points[i, 0], points[i, 1], points[i, 2])
-                    lx, ly, lz = to_local(collider_pose[c], px, py, pz)
-                    phi, nx, ny, nz = sdf.shape_sdf(collider_kind[c], collider_params[c], collider_data, lx, ly, lz)
-                    depth = collider_thickness[c] + radius - phi
-                    if depth <= 0.0:
-                        continue
-                    if sweep_index == 0:
-                        contacts += 1
-                    nx, ny, nz = to_world_direction(collider_pose[c], nx, ny, nz)
-                    cx, cy, cz = px - radius * nx, py - radius * ny, pz - radius * nz
-                    sx, sy, sz = surface_velocity(collider_pose[c], cx, cy, cz)
-                    _resolve_pair(a, -1, v, w, inverse[a], inverse[a], 1.0 / mass[a], 0.0, cx, cy, cz, nx, ny, nz,
-                                  depth, sx, sy, sz, pose, x, mu, restitution[a], bounce_speed)  # fmt: skip
-            # against the bodies after it: a's points in b's shape (and b's in a's, when b is a box)
-            for b in range(a + 1, count):
-                mu = np.sqrt(friction[a] * friction[b])
-                e = max(restitution[a], restitution[b])
-                for first, second in ((a, b), (b, a)):
-                    if first == b and kind[a] == sdf.KIND_SPHERE and kind[b] == sdf.KIND_SPHERE:
-                        continue  # sphere-sphere is symmetric: once is exact
-                    point_count = _contact_points(kind[first], params[first], points)
-                    radius = params[first, 0] if kind[first] == sdf.KIND_SPHERE else 0.0
-                    for i in range(point_count):
-                        px, py, pz = to_world(pose[first], points[i, 0], points[i, 1], points[i, 2])
-                        lx, ly, lz = to_local(pose[second], px, py, pz)
-                        phi, nx, ny, nz = sdf.shape_sdf(kind[second], params[second], collider_data, lx, ly, lz)
-                        depth = radius - phi
-                        if depth <= 0.0:
-                            continue
-                        if sweep_index == 0:
-                            contacts += 1
-                        nx, ny, nz = to_world_direction(pose[second], nx, ny, nz)
-                        cx, cy, cz = px - radius * nx, py - radius * ny, pz - radius * nz
-                        _resolve_pair(first, second, v, w, inverse[first], inverse[second], 1.0 / mass[first],
-                                      1.0 / mass[second], cx, cy, cz, nx, ny, nz, depth, 0.0, 0.0, 0.0, pose, x, mu,
-                                      e, bounce_speed)  # fmt: skip
     for b in range(count):
+        _world_inverse_inertia(pose[b], inertia[b], inverse[b])
+    bounce_speed = 2.0 * dt * np.sqrt(gravity[0] ** 2 + gravity[1] ** 2 + gravity[2] ** 2)
+    normal_total = np.zeros(found)
+    tangent_total = np.zeros((found, 3))
+    target = np.zeros(found)
+    for k in range(found):
+        ux, uy, uz = _relative_velocity(contacts[k], v, w, pose, collider_pose)
+        approach = -(ux * contacts[k, 5] + uy * contacts[k, 6] + uz * contacts[k, 7])
+        target[k] = contacts[k, 10] * approach if approach > bounce_speed else 0.0  # the rebound speed
+    for _ in range(CONTACT_ITERATIONS):
+        for k in range(found):
+            contact = contacts[k]
+            nx, ny, nz = contact[5], contact[6], contact[7]
+            ux, uy, uz = _relative_velocity(contact, v, w, pose, collider_pose)
+            normal_speed = ux * nx + uy * ny + uz * nz
+            total = max(normal_total[k] + (target[k] - normal_speed) / _pair_inverse_mass(contact, inverse, mass, pose,
+                                                                                          nx, ny, nz), 0.0)  # fmt: skip
+            j = total - normal_total[k]
+            normal_total[k] = total
+            _push(contact, v, w, inverse, mass, pose, j * nx, j * ny, j * nz)
+            # friction: cancel the tangential slip, the accumulated impulse kept within the cone
+            ux, uy, uz = _relative_velocity(contact, v, w, pose, collider_pose)
+            normal_speed = ux * nx + uy * ny + uz * nz
+            tx, ty, tz = ux - normal_speed * nx, uy - normal_speed * ny, uz - normal_speed * nz
+            slip = np.sqrt(tx * tx + ty * ty + tz * tz)
+            if slip == 0.0:
+                continue
+            kt = _pair_inverse_mass(contact, inverse, mass, pose, tx / slip, ty / slip, tz / slip)
+            gx, gy, gz = tangent_total[k, 0] - tx / kt, tangent_total[k, 1] - ty / kt, tangent_total[k, 2] - tz / kt
+            size = np.sqrt(gx * gx + gy * gy + gz * gz)
+            limit = contact[9] * normal_total[k]
+            if size > limit:
+                gx, gy, gz = gx * limit / size, gy * limit / size, gz * limit / size
+            _push(contact, v, w, inverse, mass, pose, gx - tangent_total[k, 0], gy - tangent_total[k, 1],
+                  gz - tangent_total[k, 2])  # fmt: skip
+            tangent_total[k, 0], tangent_total[k, 1], tangent_total[k, 2] = gx, gy, gz
+    # push out: each contact's depth less what earlier pushes along its normal already removed
+    moved = np.zeros((count, 3))
+    for k in range(found):
+        a, b = int(contacts[k, 0]), int(contacts[k, 1])
+        nx, ny, nz = contacts[k, 5], contacts[k, 6], contacts[k, 7]
+        relative = moved[a] if b < 0 else moved[a] - moved[b]
+        depth = contacts[k, 8] - (relative[0] * nx + relative[1] * ny + relative[2] * nz)
+        if depth <= 0.0:
+            continue
+        share = 1.0 if b < 0 else mass[b] / (mass[a] + mass[b])
+        moved[a, 0] += share * depth * nx
+        moved[a, 1] += share * depth * ny
+        moved[a, 2] += share * depth * nz
+        if b >= 0:
+            moved[b, 0] -= (1.0 - share) * depth * nx
+            moved[b, 1] -= (1.0 - share) * depth * ny
+            moved[b, 2] -= (1.0 - share) * depth * nz
+    for b in range(count):
+        for c in range(3):
+            x[b, c] += moved[b, c]
+            pose[b, c] = x[b, c]
         pose[b, 12:15] = v[b]
         pose[b, 15:18] = w[b]
-    return contacts
+    return found
 
 
 @njit(cache=True)

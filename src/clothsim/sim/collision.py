@@ -4,7 +4,7 @@ import time
 
 from clothsim.sim.bodies import advance_bodies, body_poses, collide_bodies, couple_cloth, yield_bodies
 from clothsim.sim.model import Model
-from clothsim.sim.self_collision import SelfCollisionWorkspace, resolve_self_collisions
+from clothsim.sim.self_collision import SAFE_FRACTION, SEARCH_CAP, SelfCollisionWorkspace, resolve_self_collisions
 from clothsim.sim.state import State
 
 
@@ -20,6 +20,7 @@ class CollisionPass:
         self_contacts: Pairs of cloth features closer than the thickness in the last step.
         body_contacts: Contact points of bodies with colliders and each other in the last step.
         cloth_body_contacts: Cloth particles touching a body in the last step.
+        capped: Most particles the self-collision speed cap held back in one step since the last ``runaway``.
         seconds: Wall time spent here [s] since the last ``take_seconds``.
         steps: Steps since the last ``take_seconds``.
     """
@@ -29,6 +30,7 @@ class CollisionPass:
         self._self_work: SelfCollisionWorkspace | None = None
         self.self_contacts = self.body_contacts = self.cloth_body_contacts = 0
         self.seconds, self.steps = 0.0, 0
+        self.capped = 0
 
     def apply(self, model: Model, state_in: State, state_out: State, dt: float, *, dynamic: bool = True) -> None:
         """Advance the bodies of ``state_in`` by dt [s] into ``state_out`` and resolve every contact there."""
@@ -53,6 +55,7 @@ class CollisionPass:
                 self._model, self._self_work = model, SelfCollisionWorkspace(model.particle_count, model.triangle_count)
             resolve_self_collisions(model, state_in.x, state_out.x, state_out.v, dt, self._self_work, dynamic=dynamic)
             self.self_contacts = self._self_work.contacts
+            self.capped = max(self.capped, self._self_work.capped)
             if model.body_count:
                 yield_bodies(state_out.x, model.inv_mass, model.thickness, state_out.bodies_x, state_out.body_pose,
                              model.body_kind, model.body_params, model.collider_data)  # fmt: skip
@@ -61,6 +64,14 @@ class CollisionPass:
                        state_out.body_pose)  # fmt: skip
         self.seconds += time.perf_counter() - start
         self.steps += 1
+
+    def runaway(self) -> str | None:
+        """Say whether particles outran the self-collision speed cap since the last call (a runaway step)."""
+        capped, self.capped = self.capped, 0
+        if not capped:
+            return None
+        return (f"{capped} particles tried to move more than {SAFE_FRACTION * SEARCH_CAP:g} mean edge lengths in "
+                "one step and were held back by the self-collision step bound")  # fmt: skip
 
     def take_seconds(self) -> tuple[float, int]:
         """Return ``(seconds, steps)`` since the last call, and start counting again."""

@@ -140,3 +140,16 @@ def resolve_contact(
             rz -= removed * rz
         vx, vy, vz = sx + rx, sy + ry, sz + rz
     return px, py, pz, vx, vy, vz
+
+
+@njit(cache=True)
+def count_touching(x, kind, params, data, pose, thickness, tolerance):
+    """Return how many points of x (N, 3) [m] lie within ``thickness + tolerance`` [m] of some collider."""
+    count = 0
+    for p in range(x.shape[0]):
+        for c in range(kind.shape[0]):
+            lx, ly, lz = to_local(pose[c], x[p, 0], x[p, 1], x[p, 2])
+            if shape_sdf(kind[c], params[c], data, lx, ly, lz)[0] < thickness[c] + tolerance:
+                count += 1
+                break
+    return count

@@ -45,6 +45,7 @@ class SelfCollisionWorkspace:
     Attributes:
         contacts: Pairs closer than the thickness at the last step's end, before the repulsion.
         pairs_found: Feature pairs within the search radius at the last step.
+        capped: Particles that tried to move more than the speed cap in the last step.
     """
 
     def __init__(self, particle_count: int, triangle_count: int) -> None:
@@ -65,6 +66,7 @@ class SelfCollisionWorkspace:
         self.x_before = np.zeros((particle_count, 3))
         self.contacts = 0
         self.pairs_found = 0
+        self.capped = 0
 
     def reserve(self, pair_count: int) -> None:
         if pair_count > len(self.pairs):
@@ -82,8 +84,8 @@ def resolve_self_collisions(
     ``v_out`` [m/s] gains ``dx / dt`` for every change dx when ``dynamic``.
     """
     work.x_before[:] = x_out
-    _vertex_reach(x_in, x_out, model.inv_mass, REPULSION_REACH * model.thickness,
-                  SAFE_FRACTION * SEARCH_CAP * model.mean_edge_length, work.reach)  # fmt: skip
+    work.capped = _vertex_reach(x_in, x_out, model.inv_mass, REPULSION_REACH * model.thickness,
+                                SAFE_FRACTION * SEARCH_CAP * model.mean_edge_length, work.reach)  # fmt: skip
     cell = _triangle_boxes(x_in, model.triangles, work.reach, SAFE_FRACTION, model.thickness, work.lo, work.hi)
     _bin_triangles(work.lo, work.hi, work.lo.min(axis=0), cell, work.table_size, work.triangle_cell,
                    work.bucket_offset, work.bucket_entry)  # fmt: skip
@@ -110,13 +112,20 @@ def resolve_self_collisions(
 
 @njit(cache=True, parallel=True)
 def _vertex_reach(x_in, x_out, inv_mass, slack, cap, reach):
-    """reach[p] = how far [m] particle p may move this step unless a pair bounds it: its move plus ``slack``, at most ``cap``."""
+    """reach[p] = how far [m] particle p may move unless a pair bounds it: its move plus ``slack``, at most ``cap``.
+
+    Returns how many particles the cap held back.
+    """
+    capped = 0
     for p in prange(x_in.shape[0]):
-        if inv_mass[p] == 0.0:
-            reach[p] = 0.0
-            continue
-        dx, dy, dz = x_out[p, 0] - x_in[p, 0], x_out[p, 1] - x_in[p, 1], x_out[p, 2] - x_in[p, 2]
-        reach[p] = min(np.sqrt(dx * dx + dy * dy + dz * dz) + slack, cap)
+        reach[p] = 0.0
+        if inv_mass[p] > 0.0:
+            dx, dy, dz = x_out[p, 0] - x_in[p, 0], x_out[p, 1] - x_in[p, 1], x_out[p, 2] - x_in[p, 2]
+            move = np.sqrt(dx * dx + dy * dy + dz * dz)
+            reach[p] = min(move + slack, cap)
+            if move > cap:
+                capped += 1
+    return capped
 
 
 @njit(cache=True, inline="always")
@@ -237,7 +246,7 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
 @njit(cache=True, parallel=True)
 def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo, hi, triangle_cell, table_size,
                 bucket_offset, bucket_entry, reach, fraction, thickness, found, count):  # fmt: skip
-    """Write the feature pairs of triangle t with every triangle u > t whose box overlaps into ``found[t]``.
+    """Write the feature pairs of triangle t with the triangles after it whose boxes overlap into ``found[t]``.
 
     A box is no wider than a cell, so overlapping boxes have their centres in neighbouring cells.
     ``count[t]`` is the number of pairs, also where it exceeds ``found``'s capacity (nothing is
@@ -247,19 +256,19 @@ def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, x, l
     for t in prange(triangles.shape[0]):
         t = np.int64(t)
         total = 0
-        for di in range(-1, 2):
-            for dj in range(-1, 2):
-                for dk in range(-1, 2):
-                    i, j, k = triangle_cell[t, 0] + di, triangle_cell[t, 1] + dj, triangle_cell[t, 2] + dk
-                    b = _bucket(i, j, k, table_size)
-                    for entry in range(bucket_offset[b], bucket_offset[b + 1]):
-                        u = np.int64(bucket_entry[entry])
-                        if u <= t or triangle_cell[u, 0] != i or triangle_cell[u, 1] != j or triangle_cell[u, 2] != k:
-                            continue
-                        if _boxes_overlap(lo, hi, t, u):
-                            total += _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner,
-                                                    x, lo, hi, reach, fraction, thickness, found[t], total,
-                                                    capacity)  # fmt: skip
+        # the cell itself (u > t) and the 13 neighbours after it in lexicographic order: each pair once
+        for neighbour in range(13, 27):
+            di, dj, dk = neighbour // 9 - 1, (neighbour // 3) % 3 - 1, neighbour % 3 - 1
+            i, j, k = triangle_cell[t, 0] + di, triangle_cell[t, 1] + dj, triangle_cell[t, 2] + dk
+            b = _bucket(i, j, k, table_size)
+            for entry in range(bucket_offset[b], bucket_offset[b + 1]):
+                u = np.int64(bucket_entry[entry])
+                if (neighbour == 13 and u <= t) or triangle_cell[u, 0] != i or triangle_cell[u, 1] != j or (
+                        triangle_cell[u, 2] != k):  # fmt: skip
+                    continue
+                if _boxes_overlap(lo, hi, t, u):
+                    total += _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo,
+                                            hi, reach, fraction, thickness, found[t], total, capacity)  # fmt: skip
         count[t] = total
     return count.max() if count.size else 0
 

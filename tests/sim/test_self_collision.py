@@ -1,0 +1,148 @@
+"""Self-collision: no tunnelling at any speed, layers kept a thickness apart, momentum and friction.
+
+The references: the step bound's guarantee (no two triangles that share no vertex ever intersect, checked
+along the whole linear path of a step), linear momentum (the repulsion's weights sum to zero), and a
+rest state (a sheet lying on another sits ``thickness`` above it).
+"""
+
+import numpy as np
+import pytest
+
+from clothsim.geometry.grid import build_grid
+from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
+from clothsim.geometry.proximity import count_self_intersections
+from clothsim.geometry.stencil import NO_SPRINGS
+from clothsim.io.fabrics import preset
+from clothsim.sim.model import build_model
+from clothsim.sim.self_collision import SelfCollisionWorkspace, resolve_self_collisions
+from clothsim.sim.simulate import simulate
+from clothsim.sim.state import initial_state
+from clothsim.solvers import make_solver
+
+THICKNESS = 0.004  # m
+COTTON = preset("cotton")
+
+
+def two_sheets(gap: float, *, n: int = 10, size: float = 0.4, shift=(0.013, 0.007)):
+    """Two square sheets, the upper ``gap`` [m] above the lower and shifted so that no vertices line up."""
+    lower = build_grid((n, n), (size, size), center=(0.0, 0.0, 0.5))
+    upper = build_grid((n, n), (size, size), center=(shift[0], shift[1], 0.5 + gap))
+    x = np.concatenate([lower.x, upper.x])
+    triangles = np.concatenate([lower.triangles, upper.triangles + n * n])
+    return TriangleMesh(x=x, triangles=triangles, uv=np.concatenate([lower.uv, upper.uv]))
+
+
+def sheet_model(mesh, *, self_collision=True, friction=0.3, gravity=(0.0, 0.0, 0.0), **args):
+    return build_model(mesh, NO_SPRINGS, stiffness=0.0, mass=COTTON.density * lumped_vertex_area(mesh.x, mesh.triangles),
+                       gravity=gravity, material=COTTON, continuum=True, self_collision=self_collision,
+                       thickness=THICKNESS, self_friction=friction, **args)  # fmt: skip
+
+
+def path_intersections(x0, x1, triangles, samples=16):
+    """Intersections at ``samples`` points of the linear path from x0 to x1 (ends included)."""
+    return sum(count_self_intersections(x0 + s * (x1 - x0), triangles) for s in np.linspace(0.0, 1.0, samples))
+
+
+DYNAMIC = ["symplectic_euler", "xpbd", "implicit_euler"]
+
+
+@pytest.mark.parametrize("name", DYNAMIC)
+def test_a_sheet_thrown_at_another_never_passes_through(name):
+    """The upper sheet flies down at 30 m/s, 12 mm per step, three times the thickness: it must stop on the lower."""
+    mesh = two_sheets(0.05)
+    n2 = 100
+    for enabled in (True, False):
+        model = sheet_model(mesh, self_collision=enabled)
+        v = np.zeros((2 * n2, 3))
+        v[n2:, 2] = -30.0
+        state = initial_state(model, v=v)
+        solver = make_solver(name, iterations=4)
+        substeps = 10
+        if name == "symplectic_euler":
+            substeps = int(np.ceil(0.004 / (0.9 * solver.stable_time_step(model))))
+        frames = list(simulate(model, state, solver, frame_dt=0.004, substeps=substeps, frame_count=6))
+        upper_below = [s.x[n2:, 2].mean() < s.x[:n2, 2].mean() for s in frames]
+        if enabled:
+            previous = state.x
+            for s in frames:
+                assert path_intersections(previous, s.x, model.triangles, samples=4) == 0
+                previous = s.x
+            assert not any(upper_below)
+        else:
+            assert upper_below[-1]  # without self-collision the sheets pass through each other
+
+
+def test_the_step_bound_forbids_intersections_along_the_whole_step():
+    """Random large moves of two close sheets: after the pass, no point of the linear step intersects."""
+    rng = np.random.default_rng(5)
+    mesh = two_sheets(0.006)
+    model = sheet_model(mesh)
+    work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
+    raw_crossings = 0
+    for _ in range(20):
+        x_in = np.array(mesh.x) + rng.normal(scale=0.0005, size=mesh.x.shape)
+        assert count_self_intersections(x_in, model.triangles) == 0
+        x_out = x_in + rng.normal(scale=0.01, size=x_in.shape)
+        raw_crossings += path_intersections(x_in, x_out, model.triangles, samples=8) > 0
+        v = np.zeros_like(x_in)
+        resolve_self_collisions(model, x_in, x_out, v, 1e-3, work, dynamic=True)
+        assert path_intersections(x_in, x_out, model.triangles, samples=32) == 0
+    assert raw_crossings >= 15  # the moves alone would have crossed
+
+
+@pytest.mark.parametrize("gap", [0.0035, 0.001])
+def test_repulsion_separates_to_the_thickness_keeping_momentum_unless_bounded(gap):
+    """Two sheets closer than the 4 mm thickness, at rest: the pass pushes them apart to it.
+
+    From 3.5 mm the push (0.25 mm each) stays within the step bound and linear momentum is kept to
+    round-off; from 1 mm the bound (0.4 mm a step) shortens the push, which then takes several steps.
+    """
+    mesh = two_sheets(gap)
+    model = sheet_model(mesh, friction=0.5)
+    work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
+    x = np.array(mesh.x)
+    v = np.zeros_like(x)
+    resolve_self_collisions(model, np.array(mesh.x), x, v, 1e-3, work, dynamic=True)
+    assert work.contacts > 50
+    momentum = np.abs((model.mass[:, None] * v).sum(axis=0)).max() / np.abs(model.mass[:, None] * v).sum()
+    if gap > 0.4 * THICKNESS / (1 - 0.4):
+        assert momentum < 1e-12
+    for _ in range(20):
+        resolve_self_collisions(model, x.copy(), x, v, 1e-3, work, dynamic=True)
+    n2 = 100
+    # pairs pushed one after another overshoot a little (measured +7 % from 1 mm)
+    assert x[n2:, 2].mean() - x[:n2, 2].mean() == pytest.approx(THICKNESS, rel=0.1)
+
+
+@pytest.mark.parametrize("name", ["xpbd", "symplectic_euler"])
+def test_a_sheet_resting_on_another_sits_one_thickness_above_it(name):
+    """Under gravity, on the floor: the lower sheet lies at the floor's offset, the upper one thickness above."""
+    from clothsim.geometry.colliders import ColliderPlane
+
+    mesh = two_sheets(0.02)
+    floor = ColliderPlane(point=(0.0, 0.0, 0.49), thickness=0.002)
+    model = sheet_model(mesh, gravity=(0.0, 0.0, -9.81), colliders=(floor,))
+    solver = make_solver(name, iterations=4)
+    substeps = 40 if name == "xpbd" else 200
+    *_, last = simulate(model, initial_state(model), solver, frame_dt=1 / 60, substeps=substeps, frame_count=60)
+    n2 = 100
+    assert last.x[:n2, 2].mean() == pytest.approx(0.492, abs=5e-4)
+    assert last.x[n2:, 2].mean() - last.x[:n2, 2].mean() == pytest.approx(THICKNESS, rel=0.15)
+    assert count_self_intersections(last.x, model.triangles) == 0
+
+
+def test_friction_between_layers_stops_a_sliding_sheet():
+    """A sheet sliding at 0.5 m/s over a pinned one under gravity: friction 0.8 stops it, friction 0 does not."""
+    mesh = two_sheets(THICKNESS)
+    n2 = 100
+    travelled = {}
+    for friction in (0.0, 0.8):
+        model = sheet_model(mesh, friction=friction, gravity=(0.0, 0.0, -9.81), pinned=np.arange(n2))
+        v = np.zeros((2 * n2, 3))
+        v[n2:, 0] = 0.5
+        frames = list(simulate(model, initial_state(model, v=v), make_solver("xpbd", iterations=4),
+                               frame_dt=1 / 60, substeps=20, frame_count=15))  # fmt: skip
+        travelled[friction] = frames[-1].x[n2:, 0].mean() - mesh.x[n2:, 0].mean()
+    # Coulomb: the sheet stops after v^2 / (2 mu g) = 1.6 cm; without friction it glides 12.5 cm in 0.25 s
+    assert travelled[0.0] > 0.1
+    assert travelled[0.8] < 0.04

@@ -1,0 +1,112 @@
+"""The built-in contact scenes, measured frame by frame: torus_drop, crumple and napkin_ball.
+
+At every written frame: no two cloth triangles that share no vertex intersect (an exact test), and no
+particle is deeper inside a collider or body than its thickness. Then what each scene is for: the
+sphere carries the cloth through the torus to the floor; the dropped cloth folds into a heap of many
+layers; the thrown ball is stopped and wrapped by the napkin, never passing through it.
+"""
+
+import numpy as np
+import pytest
+
+from clothsim.geometry.proximity import count_self_intersections
+from clothsim.io.scene import load_scene
+from clothsim.run import build_simulation
+from clothsim.sim.simulate import simulate
+
+
+def run_frames(name, *overrides):
+    sim = build_simulation(load_scene(name, list(overrides)))
+    frames = list(simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
+                           frame_count=sim.frame_count))  # fmt: skip
+    return sim, [sim.state, *frames]
+
+
+def deepest_in_colliders(model, state) -> float:
+    """The largest depth [m] of a particle below any collider's contact offset."""
+    depth = 0.0
+    for k, collider in enumerate(model.colliders):
+        phi, _ = collider.signed_distance(state.x, state.t)
+        depth = max(depth, float((model.collider_thickness[k] - phi).max()))
+    return depth
+
+
+def deepest_in_bodies(model, state) -> float:
+    """The largest depth [m] of a particle inside a body's surface (spheres)."""
+    depth = 0.0
+    for b, body in enumerate(model.bodies):
+        distance = np.linalg.norm(state.x - state.bodies_x[b], axis=1) - body.radius
+        depth = max(depth, float(-distance.min()))
+    return depth
+
+
+def layers_under(x, triangles, samples) -> np.ndarray:
+    """How many cloth triangles a vertical line through each sample point (x, y) crosses."""
+    a, b, c = x[triangles[:, 0], :2], x[triangles[:, 1], :2], x[triangles[:, 2], :2]
+    counts = []
+    for p in samples:
+        d1 = np.cross(b - a, p - a)
+        d2 = np.cross(c - b, p - b)
+        d3 = np.cross(a - c, p - c)
+        inside = ((d1 >= 0) & (d2 >= 0) & (d3 >= 0)) | ((d1 <= 0) & (d2 <= 0) & (d3 <= 0))
+        counts.append(int(inside.sum()))
+    return np.array(counts)
+
+
+def check_every_frame(sim, states):
+    model = sim.model
+    for k, state in enumerate(states):
+        assert count_self_intersections(state.x, model.triangles) == 0, f"frame {k}"
+        assert deepest_in_colliders(model, state) <= model.thickness, f"frame {k}"
+        assert deepest_in_bodies(model, state) <= model.thickness, f"frame {k}"
+
+
+@pytest.fixture(scope="module")
+def torus_drop():
+    return run_frames("torus_drop")
+
+
+def test_torus_drop_never_intersects_or_penetrates(torus_drop):
+    check_every_frame(*torus_drop)
+
+
+def test_torus_drop_ends_with_the_sphere_and_the_whole_cloth_on_the_floor_below_the_ring(torus_drop):
+    sim, states = torus_drop
+    model, last = sim.model, states[-1]
+    torus = model.colliders[1]
+    underside = torus.center[2] - torus.minor_radius
+    sphere = model.bodies[0]
+    floor_thickness = model.collider_thickness[0]
+    assert last.bodies_x[0, 2] == pytest.approx(sphere.radius + floor_thickness, abs=0.01)  # on the floor
+    assert abs(last.bodies_v[0, 2]) < 0.05
+    assert last.x[:, 2].max() < underside  # every particle below the torus
+    assert last.x[:, 2].max() < 2 * sphere.radius  # a heap, not higher than the sphere
+    # the sphere went through the hole: it passed the ring's plane inside the hole
+    crossing = next(s for s in states if s.bodies_x[0, 2] < torus.center[2])
+    assert np.hypot(*crossing.bodies_x[0, :2]) < torus.major_radius - torus.minor_radius - sphere.radius
+
+
+def test_crumple_folds_into_a_heap_of_many_layers_without_intersecting():
+    sim, states = run_frames("crumple")
+    check_every_frame(sim, states)
+    last = states[-1]
+    thickness = sim.model.thickness
+    assert last.x[:, 2].max() > 5 * thickness  # a heap, several thicknesses high
+    centre = np.median(last.x[:, :2], axis=0)
+    samples = centre + np.stack(np.meshgrid(np.linspace(-0.1, 0.1, 9), np.linspace(-0.1, 0.1, 9)), -1).reshape(-1, 2)
+    layers = layers_under(last.x, sim.model.triangles, samples)
+    assert layers.max() >= 4 and np.median(layers) >= 2  # folded over itself, more than once
+
+
+def test_napkin_ball_is_caught_without_tunnelling():
+    sim, states = run_frames("napkin_ball")
+    check_every_frame(sim, states)
+    model = sim.model
+    ball = model.bodies[0]
+    start_speed = np.linalg.norm(states[0].bodies_v[0])
+    # the napkin hangs in the plane y = 0: the ball never gets past it without it
+    for state in states:
+        if state.bodies_x[0, 1] > 0.0:
+            near = np.linalg.norm(state.x - state.bodies_x[0], axis=1) < ball.radius + 2 * model.thickness
+            assert near.any(), "the ball is past the napkin and nothing of it is on the ball"
+    assert np.linalg.norm(states[-1].bodies_v[0]) < 0.5 * start_speed  # the napkin caught it
