@@ -126,6 +126,17 @@ def build_simulation(scene: Scene) -> Simulation:
     )
 
 
+def _self_collision_warnings(model: Model) -> list[str]:
+    """Warn when the cloth is too fine for its thickness: its own neighbours would count as layers."""
+    if not model.self_collision or model.mean_edge_length >= 2.0 * model.thickness:
+        return []
+    return [
+        f"cloth.thickness = {model.thickness * 1e3:.3g} mm is more than half the mean edge length "
+        f"({model.mean_edge_length * 1e3:.3g} mm): self-collision will be slow and may stiffen the cloth; "
+        "lower cloth.thickness or set cloth.self_collision = false for a cloth that never meets itself"
+    ]
+
+
 def _spring_network(scene: Scene, mesh: TriangleMesh, material: Material) -> tuple[Springs, np.ndarray]:
     """Return the grid's springs and their constants [N/m]: ``[material.springs]``, or derived from the SI material."""
     nx, ny = mesh.grid_resolution
@@ -178,7 +189,7 @@ def run_scene(
     check_memory(scene, force=force)
     sim = build_simulation(scene)
     model, solver = sim.model, sim.solver
-    warnings = solver.run_warnings(model, sim.frame_dt, sim.substeps)
+    warnings = solver.run_warnings(model, sim.frame_dt, sim.substeps) + _self_collision_warnings(model)
     for warning in warnings:
         log(f"warning: {warning}")
     recording = _Recording(sim, scene)
@@ -317,8 +328,8 @@ class _FrameMetrics:
         self.model, self.solver, self.substeps = model, solver, substeps
         self.edges = mesh_edges(model.triangles)
         self.rest_length = np.linalg.norm(model.x_rest[self.edges[:, 1]] - model.x_rest[self.edges[:, 0]], axis=1)
-        self.series: dict[str, list] = {name: [] for name in (
-            "largest_strain", "contacts", "body_contacts", "self_contacts", "step_seconds", "collision_seconds")}  # fmt: skip
+        names = ("largest_strain", "contacts", "body_contacts", "self_contacts", "step_seconds", "collision_seconds")
+        self.series: dict[str, list] = {name: [] for name in names}
         if hasattr(solver, "residual"):
             self.series["residual"] = []
         self.last = time.perf_counter()

@@ -33,9 +33,9 @@ def two_sheets(gap: float, *, n: int = 10, size: float = 0.4, shift=(0.013, 0.00
 
 
 def sheet_model(mesh, *, self_collision=True, friction=0.3, gravity=(0.0, 0.0, 0.0), **args):
-    return build_model(mesh, NO_SPRINGS, stiffness=0.0, mass=COTTON.density * lumped_vertex_area(mesh.x, mesh.triangles),
-                       gravity=gravity, material=COTTON, continuum=True, self_collision=self_collision,
-                       thickness=THICKNESS, self_friction=friction, **args)  # fmt: skip
+    mass = COTTON.density * lumped_vertex_area(mesh.x, mesh.triangles)
+    return build_model(mesh, NO_SPRINGS, stiffness=0.0, mass=mass, gravity=gravity, material=COTTON, continuum=True,
+                       self_collision=self_collision, thickness=THICKNESS, self_friction=friction, **args)  # fmt: skip
 
 
 def path_intersections(x0, x1, triangles, samples=16):

@@ -35,7 +35,7 @@ def hang(material: dict, *, gamma: float | None = None, length: float | None = N
     h = length / (cells + 0.5)  # the clamp line sits half a cell inside the pinned pair
     scene = validate_scene({
         "cloth": {"resolution": [cells + 2, 3], "size": [(cells + 1) * h, 2 * h], "center": [0, 0, 1],
-                  "pin": ["i:0-1"]},
+                  "pin": ["i:0-1"], "self_collision": False},
         "material": {"damping": 20.0, **material},
         "solver": SOLVERS[solver],
         "output": {"frames": int(seconds * 60)},

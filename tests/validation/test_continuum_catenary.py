@@ -30,7 +30,7 @@ def catenary_sag(length: float, span: float) -> float:
 )
 def test_pinned_strip_hangs_as_a_catenary(solver):
     scene = validate_scene({
-        "cloth": {"resolution": [41, 2], "size": [LENGTH, 0.025], "center": [0, 0, 1.0],
+        "cloth": {"self_collision": False, "resolution": [41, 2], "size": [LENGTH, 0.025], "center": [0, 0, 1.0],
                   "pin": ["edge:left", "edge:right"]},
         "material": {"density": 0.2, "stretch": 2000.0, "shear": 100.0, "poisson": 0.0, "bend": 1e-8,
                      "damping": 6.0},

@@ -22,7 +22,7 @@ LENGTH, DENSITY, STRETCH, G = 1.0, 0.2, 200.0, 9.81
 def test_hanging_strip_stretches_as_hooke_says(solver):
     scene = validate_scene({
         "cloth": {"resolution": [3, 21], "size": [0.1, LENGTH], "center": [0, 0, 1.0], "rotation": [90, 0, 0],
-                  "pin": ["edge:top"]},
+                  "pin": ["edge:top"], "self_collision": False},
         "material": {"density": DENSITY, "stretch": STRETCH, "shear": 50.0, "poisson": 0.0, "bend": 1e-7,
                      "damping": 8.0},
         "solver": solver,

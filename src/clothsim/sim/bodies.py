@@ -13,9 +13,10 @@ to the point's accumulated normal impulse, kept >= 0, and cancelling the tangent
 accumulated friction impulse kept within ``|j_t| <= mu j_n``; u is the relative velocity of the
 contact points, and ``u_target = e`` times the approach speed (restitution e, applied only to impacts
 faster than what gravity adds in two steps, so that resting contact does not jitter). Then each body
-is pushed out along the normals. Against the colliders and each other, a sphere contacts at its nearest point and a box at 26
-points of its surface (corners, edge midpoints, face centres): boxes resting on other shapes by a face
-or an edge are resolved, a sharp collider point poking into a box face between them is not.
+is pushed out along the normals. Against the colliders and each other, a sphere contacts at its
+nearest point and a box at 26 points of its surface (corners, edge midpoints, face centres): boxes
+resting on other shapes by a face or an edge are resolved, a sharp collider point poking into a box
+face between them is not.
 
 The cloth meets the bodies particle by particle (``couple_cloth``): each particle's step is swept in the
 body's frame (no tunnelling), the particle is kept ``thickness / 2`` off the surface, and the impulse

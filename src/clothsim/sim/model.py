@@ -76,6 +76,7 @@ class Model:
         triangle_edges: The edge from corner c to corner c + 1 of each triangle, shape (T, 3), int32.
         vertex_owner, edge_owner: The triangle through which each vertex and edge takes part in
             self-collision pairs, shapes (particle_count,) and (E,), int32 (``feature_owners``).
+        edge_neighbour_offset, edge_neighbour: CSR of the vertices joined to each vertex by a mesh edge.
         mean_edge_length: Mean rest edge length [m].
         self_collision: Whether the cloth is kept from passing through itself (``clothsim.sim.self_collision``).
         thickness: The cloth's thickness [m]: layers are kept this far apart, bodies half of it.
@@ -138,6 +139,8 @@ class Model:
     triangle_edges: IndexArray
     vertex_owner: IndexArray
     edge_owner: IndexArray
+    edge_neighbour_offset: IndexArray
+    edge_neighbour: IndexArray
     mean_edge_length: float
     self_collision: bool
     thickness: float
@@ -264,6 +267,7 @@ def build_model(
     force_kind, force_params, force_gusts = pack_forces(tuple(forces))
     edges, triangle_edges, vertex_owner, edge_owner = feature_owners(mesh.triangles, count)
     edge_length = np.linalg.norm(mesh.x[edges[:, 1]] - mesh.x[edges[:, 0]], axis=1)
+    edge_offset, edge_neighbour, _ = _neighbour_csr(edges, count)
     bodies = tuple(bodies)
     return Model(
         x_rest=mesh.x,
@@ -305,6 +309,8 @@ def build_model(
         triangle_edges=frozen(triangle_edges, np.int32),
         vertex_owner=frozen(vertex_owner, np.int32),
         edge_owner=frozen(edge_owner, np.int32),
+        edge_neighbour_offset=frozen(edge_offset, np.int32),
+        edge_neighbour=frozen(edge_neighbour, np.int32),
         mean_edge_length=float(edge_length.mean()) if edge_length.size else 0.0,
         self_collision=bool(self_collision),
         thickness=float(thickness),

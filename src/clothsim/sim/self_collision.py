@@ -2,28 +2,35 @@
 
 After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
 
-1. Broad phase: the triangles' bounding boxes, grown by half the search radius
-   ``r = thickness + max|x_out - x_in| / SAFE_FRACTION`` (capped), go into a spatial hash (Teschner et
-   al. 2003, "Optimized spatial hashing for collision detection of deformable objects"). Each vertex
-   and each edge is owned by one of its triangles, so every vertex-triangle and edge-edge pair that
-   shares no vertex is found exactly once, from the two owning triangles.
-2. Step bound: the distance d of every such pair closer than r at ``x_in`` bounds each of its
-   vertices' displacement over the step to ``SAFE_FRACTION * d`` (``r`` where no pair is near). A
-   point of a feature is a fixed convex combination of its vertices, so two features closer than d
-   can approach by at most ``2 SAFE_FRACTION d < d`` during the (linear) step: no vertex passes
-   through a triangle and no edge through an edge, hence no two triangles that share no vertex come
-   to intersect, whatever the speed (Wu, Kavan and Yuksel 2020, "A safe and fast repulsion method for
-   GPU-based cloth self collisions"). A state without intersections stays without them.
-3. Repulsion: pairs closer than ``thickness`` at ``x_out`` are pushed apart along the line between
+1. Reach: each particle may move its step plus ``REPULSION_REACH * thickness`` (room for the push
+   below), at most ``SAFE_FRACTION * SEARCH_CAP`` mean edge lengths (a speed cap; a run that hits it
+   is diagnosed as a runaway).
+2. Broad phase: every vertex-triangle and edge-edge pair that shares no vertex and is closer than
+   ``thickness + 2 margin`` at ``x_in``, from the triangles' bounding boxes grown by
+   ``thickness / 2 + margin`` in a spatial hash (Teschner et al. 2003, "Optimized spatial hashing for
+   collision detection of deformable objects"). Each vertex and edge is owned by one of its
+   triangles, so each pair is found once. The list is kept while no particle has drifted so far
+   from where it was made that a pair outside it could come within reach: ``drift + reach /
+   SAFE_FRACTION <= margin``, with ``margin = LIST_MARGIN * reach / SAFE_FRACTION + thickness`` when made.
+3. Step bound: each listed pair's distance d at ``x_in`` bounds each of its vertices' displacement
+   over the step to ``SAFE_FRACTION * d`` (and to its reach). A point of a feature is a fixed convex
+   combination of its vertices, so two features d apart approach by at most ``2 SAFE_FRACTION d < d``
+   during the (linear) step: no vertex passes through a triangle and no edge through an edge, hence no
+   two triangles that share no vertex come to intersect, whatever the speed (Wu, Kavan and Yuksel
+   2020, "A safe and fast repulsion method for GPU-based cloth self collisions"). A state without
+   intersections stays without them.
+4. Repulsion: pairs closer than ``thickness`` at ``x_out`` are pushed apart along the line between
    their closest points to ``thickness`` (Gauss-Seidel, ``SELF_ITERATIONS`` sweeps), with weights
    ``c_k`` (1 and minus the barycentric weights, or the edges' ``1 - s, s, -(1 - t), -t``) that sum
    to zero, so linear momentum is kept; Coulomb friction removes up to ``friction`` times the push
-   from the pair's relative tangential motion over the step.
-4. The bound is applied last (displacements longer than it are shortened), then the velocities of
+   from the pair's relative tangential motion over the step. Pairs of one layer (joined by an edge
+   and closer than ``REST_SEPARATION`` thicknesses at rest) are not pushed: their in-plane
+   compression is the membrane's business.
+5. The bound is applied last (displacements longer than it are shortened), then the velocities of
    a dynamic solver change by ``dx / dt``.
 
-The bound limits how fast a vertex moves next to another layer: ``SAFE_FRACTION * thickness`` per
-step in a resting heap; and far from any other layer ``SAFE_FRACTION * SEARCH_CAP`` mean edges per step.
+Next to another layer a vertex moves at most ``SAFE_FRACTION * thickness`` per step. The thickness
+should stay below half the mean edge length, or a layer's own neighbours act as other layers.
 """
 
 import numpy as np
@@ -32,9 +39,11 @@ from numba import njit, prange
 from clothsim.geometry.proximity import point_triangle_closest, segment_segment_closest
 
 SAFE_FRACTION = 0.4  # < 1/2: the share of a pair's distance each of its vertices may move in a step
-SEARCH_CAP = 2.0  # largest search radius beyond the thickness, in mean rest edge lengths
+SEARCH_CAP = 2.0  # the speed cap: at most SAFE_FRACTION * SEARCH_CAP mean rest edge lengths per step
 SELF_ITERATIONS = 4  # Gauss-Seidel sweeps of the repulsion
 REPULSION_REACH = 0.25  # how far the repulsion may move a resting particle in one step, in thicknesses
+LIST_MARGIN = 2.0  # the pair list looks this many times the step's reach ahead, so it lasts several steps
+REST_SEPARATION = 2.0  # joined pairs closer than this many thicknesses at rest are one layer: not repelled
 PAIR_VERTEX_TRIANGLE = 0
 PAIR_EDGE_EDGE = 1
 
@@ -46,6 +55,7 @@ class SelfCollisionWorkspace:
         contacts: Pairs closer than the thickness at the last step's end, before the repulsion.
         pairs_found: Feature pairs within the search radius at the last step.
         capped: Particles that tried to move more than the speed cap in the last step.
+        lists: How many times the pair list was rebuilt.
     """
 
     def __init__(self, particle_count: int, triangle_count: int) -> None:
@@ -63,6 +73,10 @@ class SelfCollisionWorkspace:
         self.active = np.zeros(4 * triangle_count, dtype=np.int64)
         self.bound = np.zeros(particle_count)
         self.reach = np.zeros(particle_count)
+        self.list_reach = np.zeros(particle_count)
+        self.x_listed = np.zeros((particle_count, 3))
+        self.rest_distance = np.zeros(4 * triangle_count)
+        self.listed, self.margin, self.lists = False, 0.0, 0
         self.x_before = np.zeros((particle_count, 3))
         self.contacts = 0
         self.pairs_found = 0
@@ -73,6 +87,7 @@ class SelfCollisionWorkspace:
             size = int(1.5 * pair_count) + 1
             self.pairs = np.zeros((size, 3), dtype=np.int32)
             self.distance = np.zeros(size)
+            self.rest_distance = np.zeros(size)
             self.active = np.zeros(size, dtype=np.int64)
 
 
@@ -86,13 +101,31 @@ def resolve_self_collisions(
     work.x_before[:] = x_out
     work.capped = _vertex_reach(x_in, x_out, model.inv_mass, REPULSION_REACH * model.thickness,
                                 SAFE_FRACTION * SEARCH_CAP * model.mean_edge_length, work.reach)  # fmt: skip
-    cell = _triangle_boxes(x_in, model.triangles, work.reach, SAFE_FRACTION, model.thickness, work.lo, work.hi)
+    # the pair list stays valid while no pair outside it can have come within reach
+    reach = float(work.reach.max()) / SAFE_FRACTION
+    if not work.listed or _largest_drift(x_in, work.x_listed) + reach > work.margin:
+        work.margin = LIST_MARGIN * reach + model.thickness
+        work.list_reach[:] = SAFE_FRACTION * work.margin
+        _list_pairs(model, x_in, work)
+    total = work.pairs_found
+    pairs = work.pairs[:total]
+    _pair_distances(pairs, model.triangles, model.edges, x_in, work.distance)
+    work.bound[:] = work.reach
+    _vertex_bounds(pairs, model.triangles, model.edges, work.distance, SAFE_FRACTION, work.bound)
+    work.contacts = _repel(pairs, model.triangles, model.edges, x_in, x_out, model.inv_mass, model.thickness,
+                           model.self_friction, work.rest_distance, work.active)  # fmt: skip
+    _apply_bound(x_in, x_out, v_out, work.x_before, work.bound, dt if dynamic else 0.0)
+
+
+def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
+    """Find every feature pair whose grown boxes (``work.list_reach``) overlap at ``x_in``, and their rest distances."""
+    cell = _triangle_boxes(x_in, model.triangles, work.list_reach, SAFE_FRACTION, model.thickness, work.lo, work.hi)
     _bin_triangles(work.lo, work.hi, work.lo.min(axis=0), cell, work.table_size, work.triangle_cell,
                    work.bucket_offset, work.bucket_entry)  # fmt: skip
     while True:
         largest = _find_pairs(model.triangles, model.triangle_edges, model.edges, model.vertex_owner, model.edge_owner,
                               x_in, work.lo, work.hi, work.triangle_cell, work.table_size, work.bucket_offset,
-                              work.bucket_entry, work.reach, SAFE_FRACTION, model.thickness, work.found,
+                              work.bucket_entry, work.list_reach, SAFE_FRACTION, model.thickness, work.found,
                               work.count)  # fmt: skip
         if largest <= work.found.shape[1]:
             break
@@ -100,19 +133,60 @@ def resolve_self_collisions(
     total = int(work.count.sum())
     work.reserve(total)
     _compact(work.found, work.count, work.pair_offset, work.pairs)
-    work.pairs_found = total
-    pairs = work.pairs[:total]
-    _pair_distances(pairs, model.triangles, model.edges, x_in, work.distance)
-    work.bound[:] = work.reach
-    _vertex_bounds(pairs, model.triangles, model.edges, work.distance, SAFE_FRACTION, work.bound)
-    work.contacts = _repel(pairs, model.triangles, model.edges, x_in, x_out, model.inv_mass, model.thickness,
-                           model.self_friction, work.active)  # fmt: skip
-    _apply_bound(x_in, x_out, v_out, work.x_before, work.bound, dt if dynamic else 0.0)
+    _pair_distances(work.pairs[:total], model.triangles, model.edges, model.x_rest, work.rest_distance)
+    _mark_one_layer(work.pairs[:total], model.triangles, model.edges, model.edge_neighbour_offset,
+                    model.edge_neighbour, REST_SEPARATION * model.thickness, work.rest_distance)  # fmt: skip
+    work.pairs_found, work.listed = total, True
+    work.x_listed[:] = x_in
+    work.lists += 1
+
+
+@njit(cache=True, inline="always")
+def _joined(offset, neighbour, p, q):
+    """Whether mesh vertices p and q share an edge."""
+    for k in range(offset[p], offset[p + 1]):
+        if neighbour[k] == q:
+            return True
+    return False
+
+
+@njit(cache=True, parallel=True)
+def _mark_one_layer(pairs, triangles, edges, offset, neighbour, separation, rest_distance):
+    """Set rest_distance to -1 for pairs of one layer: closer than ``separation`` [m] at rest and joined by an edge.
+
+    Such pairs are neighbours in the cloth (two sheets close at rest are not), whose in-plane
+    compression the repulsion must not resist.
+    """
+    for k in prange(pairs.shape[0]):
+        if rest_distance[k] >= separation:
+            continue
+        if pairs[k, 0] == PAIR_VERTEX_TRIANGLE:
+            first = (pairs[k, 1], pairs[k, 1])
+            second = (triangles[pairs[k, 2], 0], triangles[pairs[k, 2], 1], triangles[pairs[k, 2], 2])
+        else:
+            first = (edges[pairs[k, 1], 0], edges[pairs[k, 1], 1])
+            second = (edges[pairs[k, 2], 0], edges[pairs[k, 2], 1], edges[pairs[k, 2], 1])
+        joined = False
+        for p in first:
+            for q in second:
+                joined |= _joined(offset, neighbour, p, q)
+        if joined:
+            rest_distance[k] = -1.0
+
+
+@njit(cache=True, parallel=True)
+def _largest_drift(x, x_listed):
+    """max |x - x_listed| [m]."""
+    drift = np.zeros(x.shape[0])
+    for p in prange(x.shape[0]):
+        dx, dy, dz = x[p, 0] - x_listed[p, 0], x[p, 1] - x_listed[p, 1], x[p, 2] - x_listed[p, 2]
+        drift[p] = np.sqrt(dx * dx + dy * dy + dz * dz)
+    return drift.max() if drift.size else 0.0
 
 
 @njit(cache=True, parallel=True)
 def _vertex_reach(x_in, x_out, inv_mass, slack, cap, reach):
-    """reach[p] = how far [m] particle p may move unless a pair bounds it: its move plus ``slack``, at most ``cap``.
+    """reach[p] = how far [m] particle p may move unless a pair bounds it: its move plus ``slack``, <= ``cap``.
 
     Returns how many particles the cap held back.
     """
@@ -130,7 +204,7 @@ def _vertex_reach(x_in, x_out, inv_mass, slack, cap, reach):
 
 @njit(cache=True, inline="always")
 def _pad(reach, fraction, thickness, p):
-    """How far [m] beyond a feature with particle p pairs are looked for: half the thickness plus its reach / fraction."""
+    """How far [m] beyond a feature with particle p pairs are looked for: thickness / 2 + its reach / fraction."""
     return 0.5 * thickness + reach[p] / fraction
 
 
@@ -219,7 +293,9 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
         for a in range(3):
             v = triangles[first, a]
             if vertex_owner[v] != first or v == triangles[second, 0] or v == triangles[second, 1] or (
-                    v == triangles[second, 2]) or not _point_near_box(x, v, lo, hi, second, _pad(reach, fraction, thickness, v)):  # fmt: skip
+                    v == triangles[second, 2]):  # fmt: skip
+                continue
+            if not _point_near_box(x, v, lo, hi, second, _pad(reach, fraction, thickness, v)):
                 continue
             if start + found < capacity:
                 out[start + found, 0], out[start + found, 1], out[start + found, 2] = PAIR_VERTEX_TRIANGLE, v, second
@@ -234,8 +310,10 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
             if edge_owner[f] != u:
                 continue
             if (edges[e, 0] == edges[f, 0] or edges[e, 0] == edges[f, 1] or edges[e, 1] == edges[f, 0]
-                    or edges[e, 1] == edges[f, 1] or not _edges_near(x, edges, e, f, _edge_pad(edges, e, reach, fraction, thickness)
-                    + _edge_pad(edges, f, reach, fraction, thickness))):  # fmt: skip
+                    or edges[e, 1] == edges[f, 1]):  # fmt: skip
+                continue
+            reach_ef = _edge_pad(edges, e, reach, fraction, thickness) + _edge_pad(edges, f, reach, fraction, thickness)
+            if not _edges_near(x, edges, e, f, reach_ef):
                 continue
             if start + found < capacity:
                 out[start + found, 0], out[start + found, 1], out[start + found, 2] = PAIR_EDGE_EDGE, e, f
@@ -324,12 +402,17 @@ def _vertex_bounds(pairs, triangles, edges, distance, fraction, bound):
 
 
 @njit(cache=True)
-def _repel(pairs, triangles, edges, x_in, x, inv_mass, thickness, friction, active):
-    """Push pairs closer than ``thickness`` apart, with friction (module docstring); return how many were."""
+def _repel(pairs, triangles, edges, x_in, x, inv_mass, thickness, friction, rest_distance, active):
+    """Push pairs closer than ``thickness`` apart, with friction (module docstring); return how many were.
+
+    Pairs of one layer (``rest_distance`` -1, ``_mark_one_layer``) are skipped.
+    """
     # the pairs near enough to matter; later sweeps visit only those
     count = 0
     contacts = 0
     for k in range(pairs.shape[0]):
+        if rest_distance[k] < 0.0:
+            continue
         d2 = _stencil(pairs[k], triangles, edges, x)[8]
         if d2 < 2.25 * thickness * thickness:
             active[count] = k

@@ -15,6 +15,9 @@ Rules for writing a new solver:
 5. ``run_warnings(model, frame_dt, substeps)`` states, before a run, why the run may go wrong (a time
    step above the stability limit, ignored inputs); its docstring states the solver's stability limit.
 6. The solver passes ``tests/solvers/test_conformance.py``, which runs on every registered solver.
+7. A ``collisions`` attribute holds a ``clothsim.sim.collision.CollisionPass``, applied at the end of
+   every step: it moves the rigid bodies and resolves them, the cloth against them, and the cloth
+   against itself, the same way for every solver.
 """
 
 from typing import ClassVar, Protocol
