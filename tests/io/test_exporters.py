@@ -151,3 +151,35 @@ def test_export_command(run, tmp_path, capsys):
     assert "--format fbx: unknown format" in capsys.readouterr().err
     assert main(["export", str(tmp_path / "nothing"), "--format", "glb"]) == 2
     assert "no such file: give the folder of a finished run" in capsys.readouterr().err
+
+
+@pytest.fixture(scope="module")
+def body_run(tmp_path_factory):
+    """torus_drop, short and coarse: a falling rigid sphere besides the static colliders."""
+    out = tmp_path_factory.mktemp("torus_drop")
+    run_scene(load_scene("torus_drop", ["output.frames=20", "cloth.resolution=[8, 8]", "solver.substeps=10"]), out)
+    return out, load_animation(out)
+
+
+def test_rigid_bodies_export_as_moving_meshes(body_run):
+    import pygltflib
+    from pxr import Usd, UsdGeom
+
+    out, animation = body_run
+    trajectory = animation.trajectory
+    assert trajectory.bodies_x.shape == (21, 1, 3) and trajectory.bodies_q.shape == (21, 1, 4)
+    assert trajectory.bodies_x[20, 0, 2] < trajectory.bodies_x[0, 0, 2] - 0.1  # it fell
+    (path,) = WRITERS["usda"](out, animation)
+    stage = Usd.Stage.Open(str(path))
+    body = UsdGeom.Xformable(stage.GetPrimAtPath("/World/Colliders/body_sphere_0"))
+    for frame in (0, 10, 20):
+        matrix = np.array(body.ComputeLocalToWorldTransform(frame))
+        np.testing.assert_allclose(matrix[3, :3], trajectory.bodies_x[frame, 0], atol=1e-9)
+    (glb,) = WRITERS["glb"](out, animation)
+    gltf = pygltflib.GLTF2().load(str(glb))
+    assert any(node.name == "body_sphere_0" for node in gltf.nodes)
+    node = shutil.which("node")
+    if node is not None and (VALIDATOR.parent / "node_modules" / "gltf-validator").exists():
+        done = subprocess.run([node, str(VALIDATOR), str(glb)], capture_output=True, text=True, check=True)
+        report = json.loads(done.stdout)
+        assert report["errors"] == 0 and report["warnings"] == 0, report["messages"][:5]

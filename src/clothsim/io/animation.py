@@ -14,14 +14,14 @@ AXES_Y_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]])
 
 
 def load_animation(run_dir: str | Path) -> Animation:
-    """Read ``run_dir/trajectory.npz`` and rebuild the colliders from the scene recorded in it.
+    """Read ``run_dir/trajectory.npz`` and rebuild the colliders and bodies from the scene recorded in it.
 
     Raises:
         SceneError: The folder holds no readable trajectory, or its scene no longer builds (e.g. a
             mesh file has moved).
     """
     from clothsim.io.scene import validate_scene
-    from clothsim.io.scene_objects import colliders_from_scene
+    from clothsim.io.scene_objects import bodies_from_scene, colliders_from_scene
 
     path = Path(run_dir) / "trajectory.npz"
     try:
@@ -31,6 +31,6 @@ def load_animation(run_dir: str | Path) -> Animation:
     except (OSError, KeyError, ValueError) as error:
         raise SceneError(f"{path}: not a clothsim trajectory: {error}") from None
     scene = validate_scene(tomllib.loads(trajectory.scene), label=f"{path} (its scene)")
-    colliders = colliders_from_scene(scene)
-    return Animation(name=scene.name, trajectory=trajectory, fps=scene.output.fps,
-                     colliders=shapes_of(colliders, [c.type for c in scene.colliders]))  # fmt: skip
+    shapes = shapes_of(colliders_from_scene(scene), [c.type for c in scene.colliders], bodies_from_scene(scene),
+                       [b.type for b in scene.bodies])  # fmt: skip
+    return Animation(name=scene.name, trajectory=trajectory, fps=scene.output.fps, colliders=shapes)
