@@ -522,3 +522,15 @@ def test_twenty_thousand_triangles_well_under_a_second():
     elapsed = time.perf_counter() - start
     assert len(triangles) == 20000 and found == 0
     assert elapsed < 0.5, f"{elapsed:.3f} s"
+
+
+def test_nearly_coplanar_neighbours_of_a_flat_sheet_do_not_intersect():
+    """Two triangles of a falling, tilted grid, 22.8 mm apart in one plane up to round-off (a former false positive)."""
+    a = np.array([[0.1972513013971768, 0.08881641405262929, 1.0299726472842547],
+                  [0.22901929342982652, 0.09441796817092973, 1.0299726472842523],
+                  [0.2280465937650861, 0.0999344220955193, 1.0617406393169075]])  # fmt: skip
+    b = np.array([[0.19627860173243336, 0.0943328679772362, 1.0617406393169067],
+                  [0.22707389410034, 0.10545087602014097, 1.093508631349557],
+                  [0.19530590206768467, 0.09984932190187273, 1.0935086313495535]])  # fmt: skip
+    assert not triangles_intersect(a[0], a[1], a[2], b[0], b[1], b[2])
+    assert not triangles_intersect(b[0], b[1], b[2], a[0], a[1], a[2])

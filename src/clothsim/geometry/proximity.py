@@ -19,8 +19,9 @@ the four sides of the (s, t) square, where the interior solve loses its accuracy
 _DEGENERATE = 1e-20
 """Squared sine of a triangle's angle below which ``triangles_intersect`` treats it as its three edges."""
 
-_COPLANAR = 1e-12
-"""Distances to a plane below this fraction of the pair's extent count as on the plane (round-off)."""
+_COPLANAR = 1e-7
+"""Distances to a plane below this fraction of the pair's extent count as on the plane: nearly parallel planes
+make the orientation predicates round-off, so 1e-12 read two flat neighbours 22 mm apart as crossing."""
 
 
 @njit(cache=True, inline="always")
@@ -392,7 +393,7 @@ def triangles_intersect(a0, a1, a2, b0, b1, b2):
     Guigue and Devillers, "Fast and robust triangle-triangle overlap test using orientation
     predicates" (2003), in float64: each triangle must straddle the other's plane, then two
     orientation predicates compare the triangles' intervals on the line where the planes meet.
-    Coplanar triangles (corner distances to the other plane within 1e-12 of the pair's extent) get a
+    Coplanar triangles (corner distances to the other plane within 1e-7 of the pair's extent) get a
     2D edge-and-containment test in the coordinate plane most nearly parallel to them; a triangle of
     zero area is tested as its three edges. Touching pairs may go either way under round-off.
 
