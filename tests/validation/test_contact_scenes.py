@@ -40,17 +40,18 @@ def deepest_in_bodies(model, state) -> float:
     return depth
 
 
-def layers_under(x, triangles, samples) -> np.ndarray:
-    """How many cloth triangles a vertical line through each sample point (x, y) crosses."""
-    a, b, c = x[triangles[:, 0], :2], x[triangles[:, 1], :2], x[triangles[:, 2], :2]
-    counts = []
-    for p in samples:
-        d1 = np.cross(b - a, p - a)
-        d2 = np.cross(c - b, p - b)
-        d3 = np.cross(a - c, p - c)
-        inside = ((d1 >= 0) & (d2 >= 0) & (d3 >= 0)) | ((d1 <= 0) & (d2 <= 0) & (d3 <= 0))
-        counts.append(int(inside.sum()))
-    return np.array(counts)
+def layers(x, triangles, spacing=0.005) -> np.ndarray:
+    """How many cloth triangles cover each point of a ``spacing`` [m] grid under the cloth, where at least one does."""
+    xy = x[:, :2]
+    lo, hi = xy.min(axis=0), xy.max(axis=0)
+    grid = np.stack(np.meshgrid(np.arange(lo[0], hi[0], spacing), np.arange(lo[1], hi[1], spacing)), -1).reshape(-1, 2)
+    count = np.zeros(len(grid), dtype=int)
+    for a, b, c in xy[triangles]:
+        d1 = (b[0] - a[0]) * (grid[:, 1] - a[1]) - (b[1] - a[1]) * (grid[:, 0] - a[0])
+        d2 = (c[0] - b[0]) * (grid[:, 1] - b[1]) - (c[1] - b[1]) * (grid[:, 0] - b[0])
+        d3 = (a[0] - c[0]) * (grid[:, 1] - c[1]) - (a[1] - c[1]) * (grid[:, 0] - c[0])
+        count += ((d1 >= 0) & (d2 >= 0) & (d3 >= 0)) | ((d1 <= 0) & (d2 <= 0) & (d3 <= 0))
+    return count[count > 0]
 
 
 def check_every_frame(sim, states):
@@ -90,12 +91,11 @@ def test_crumple_folds_into_a_heap_of_many_layers_without_intersecting():
     sim, states = run_frames("crumple")
     check_every_frame(sim, states)
     last = states[-1]
-    thickness = sim.model.thickness
-    assert last.x[:, 2].max() > 5 * thickness  # a heap, several thicknesses high
-    centre = np.median(last.x[:, :2], axis=0)
-    samples = centre + np.stack(np.meshgrid(np.linspace(-0.1, 0.1, 9), np.linspace(-0.1, 0.1, 9)), -1).reshape(-1, 2)
-    layers = layers_under(last.x, sim.model.triangles, samples)
-    assert layers.max() >= 4 and np.median(layers) >= 2  # folded over itself, more than once
+    assert last.x[:, 2].max() > 10 * sim.model.thickness  # a heap, many thicknesses high
+    cover = layers(last.x, sim.model.triangles)
+    # folded over itself: the 1 m^2 cloth lies on a third of that, in two layers or more on average, up to many
+    # (measured: 0.35 m^2, 2.26 layers on average, 10 at most)
+    assert cover.mean() > 2.0 and cover.max() >= 6
 
 
 def test_napkin_ball_pushes_the_napkin_without_tunnelling():

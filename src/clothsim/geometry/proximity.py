@@ -19,9 +19,8 @@ the four sides of the (s, t) square, where the interior solve loses its accuracy
 _DEGENERATE = 1e-20
 """Squared sine of a triangle's angle below which ``triangles_intersect`` treats it as its three edges."""
 
-_COPLANAR = 1e-7
-"""Distances to a plane below this fraction of the pair's extent count as on the plane: nearly parallel planes
-make the orientation predicates round-off, so 1e-12 read two flat neighbours 22 mm apart as crossing."""
+_COPLANAR = 1e-12
+"""Distances to a plane below this fraction of the pair's extent count as on the plane (round-off)."""
 
 
 @njit(cache=True, inline="always")
@@ -386,6 +385,63 @@ def _tri_tri_3d(p1, q1, r1, p2, q2, r2, dp2, dq2, dr2, nx, ny, nz):
     return _coplanar_intersect(p1, q1, r1, p2, q2, r2, nx, ny, nz)
 
 
+@njit(cache=True, inline="always")
+def _separates(a0, a1, a2, b0, b1, b2, dx, dy, dz, margin):
+    """Whether the triangles' projections on direction d leave a gap wider than ``margin`` (times |d|) [m]."""
+    norm = np.sqrt(dx * dx + dy * dy + dz * dz)
+    if norm == 0.0:
+        return False
+    pa0, pa1, pa2 = (
+        a0[0] * dx + a0[1] * dy + a0[2] * dz,
+        a1[0] * dx + a1[1] * dy + a1[2] * dz,
+        a2[0] * dx + a2[1] * dy + a2[2] * dz,
+    )
+    pb0, pb1, pb2 = (
+        b0[0] * dx + b0[1] * dy + b0[2] * dz,
+        b1[0] * dx + b1[1] * dy + b1[2] * dz,
+        b2[0] * dx + b2[1] * dy + b2[2] * dz,
+    )
+    gap = max(min(pb0, pb1, pb2) - max(pa0, pa1, pa2), min(pa0, pa1, pa2) - max(pb0, pb1, pb2))
+    return gap > margin * norm
+
+
+@njit(cache=True)
+def _clearly_apart(a0, a1, a2, b0, b1, b2, margin):
+    """Separating axes: the two normals, the nine edge-edge crosses and the six in-plane edge normals.
+
+    These 17 directions separate any two disjoint triangles, coplanar ones included; a gap wider than
+    ``margin`` [m] on one of them proves the triangles apart whatever the round-off.
+    """
+    ea = ((a1[0] - a0[0], a1[1] - a0[1], a1[2] - a0[2]), (a2[0] - a1[0], a2[1] - a1[1], a2[2] - a1[2]),
+          (a0[0] - a2[0], a0[1] - a2[1], a0[2] - a2[2]))  # fmt: skip
+    eb = ((b1[0] - b0[0], b1[1] - b0[1], b1[2] - b0[2]), (b2[0] - b1[0], b2[1] - b1[1], b2[2] - b1[2]),
+          (b0[0] - b2[0], b0[1] - b2[1], b0[2] - b2[2]))  # fmt: skip
+    na = (ea[0][1] * ea[1][2] - ea[0][2] * ea[1][1], ea[0][2] * ea[1][0] - ea[0][0] * ea[1][2],
+          ea[0][0] * ea[1][1] - ea[0][1] * ea[1][0])  # fmt: skip
+    nb = (eb[0][1] * eb[1][2] - eb[0][2] * eb[1][1], eb[0][2] * eb[1][0] - eb[0][0] * eb[1][2],
+          eb[0][0] * eb[1][1] - eb[0][1] * eb[1][0])  # fmt: skip
+    if _separates(a0, a1, a2, b0, b1, b2, na[0], na[1], na[2], margin):
+        return True
+    if _separates(a0, a1, a2, b0, b1, b2, nb[0], nb[1], nb[2], margin):
+        return True
+    for i in range(3):
+        u = ea[i]
+        for j in range(3):
+            v = eb[j]
+            if _separates(a0, a1, a2, b0, b1, b2, u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                          u[0] * v[1] - u[1] * v[0], margin):  # fmt: skip
+                return True
+        # in-plane normals of each triangle's edges
+        if _separates(a0, a1, a2, b0, b1, b2, na[1] * u[2] - na[2] * u[1], na[2] * u[0] - na[0] * u[2],
+                      na[0] * u[1] - na[1] * u[0], margin):  # fmt: skip
+            return True
+        w = eb[i]
+        if _separates(a0, a1, a2, b0, b1, b2, nb[1] * w[2] - nb[2] * w[1], nb[2] * w[0] - nb[0] * w[2],
+                      nb[0] * w[1] - nb[1] * w[0], margin):  # fmt: skip
+            return True
+    return False
+
+
 @njit(cache=True)
 def triangles_intersect(a0, a1, a2, b0, b1, b2):
     """Whether two closed triangles share at least one point.
@@ -393,7 +449,9 @@ def triangles_intersect(a0, a1, a2, b0, b1, b2):
     Guigue and Devillers, "Fast and robust triangle-triangle overlap test using orientation
     predicates" (2003), in float64: each triangle must straddle the other's plane, then two
     orientation predicates compare the triangles' intervals on the line where the planes meet.
-    Coplanar triangles (corner distances to the other plane within 1e-7 of the pair's extent) get a
+    Pairs with a clear gap on one of the 17 separating axes are apart (nearly coplanar neighbours, where
+    round-off misleads the predicates). Coplanar triangles (corner distances to the other plane within
+    1e-12 of the pair's extent) get a
     2D edge-and-containment test in the coordinate plane most nearly parallel to them; a triangle of
     zero area is tested as its three edges. Touching pairs may go either way under round-off.
 
@@ -409,6 +467,10 @@ def triangles_intersect(a0, a1, a2, b0, b1, b2):
         lo = min(a0[k], a1[k], a2[k], b0[k], b1[k], b2[k])
         hi = max(a0[k], a1[k], a2[k], b0[k], b1[k], b2[k])
         length = max(length, hi - lo)
+    # a clear gap on a separating axis settles it before the predicates, which round-off misleads when
+    # the triangles are nearly coplanar
+    if _clearly_apart(a0, a1, a2, b0, b1, b2, 1e-9 * length):
+        return False
     # GD's normals: N1 = (q1 - p1) x (r1 - p1), N2 = (p2 - r2) x (q2 - r2), the same orientation
     n1x, n1y, n1z, scale1 = _normal(a0, a1, a2)
     n2x, n2y, n2z, scale2 = _normal(b2, b0, b1)
