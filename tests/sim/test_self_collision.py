@@ -90,11 +90,11 @@ def test_the_step_bound_forbids_intersections_along_the_whole_step():
     assert raw_crossings >= 15  # the moves alone would have crossed
 
 
-@pytest.mark.parametrize("gap", [0.0035, 0.001])
+@pytest.mark.parametrize("gap", [0.0038, 0.001])
 def test_repulsion_separates_to_the_thickness_keeping_momentum_unless_bounded(gap):
     """Two sheets closer than the 4 mm thickness, at rest: the pass pushes them apart to it.
 
-    From 3.5 mm the push (0.25 mm each) stays within the step bound and linear momentum is kept to
+    From 3.8 mm the push (0.1 mm each) stays within the step bound and linear momentum is kept to
     round-off; from 1 mm the bound (0.4 mm a step) shortens the push, which then takes several steps.
     """
     mesh = two_sheets(gap)
@@ -105,7 +105,7 @@ def test_repulsion_separates_to_the_thickness_keeping_momentum_unless_bounded(ga
     resolve_self_collisions(model, np.array(mesh.x), x, v, 1e-3, work, dynamic=True)
     assert work.contacts > 50
     momentum = np.abs((model.mass[:, None] * v).sum(axis=0)).max() / np.abs(model.mass[:, None] * v).sum()
-    if gap > 0.4 * THICKNESS / (1 - 0.4):
+    if gap > 0.9 * THICKNESS:
         assert momentum < 1e-12
     for _ in range(20):
         resolve_self_collisions(model, x.copy(), x, v, 1e-3, work, dynamic=True)

@@ -41,7 +41,7 @@ from clothsim.geometry.proximity import point_triangle_closest, segment_segment_
 SAFE_FRACTION = 0.4  # < 1/2: the share of a pair's distance each of its vertices may move in a step
 SEARCH_CAP = 2.0  # the speed cap: at most SAFE_FRACTION * SEARCH_CAP mean rest edge lengths per step
 SELF_ITERATIONS = 4  # Gauss-Seidel sweeps of the repulsion
-REPULSION_REACH = 0.25  # how far the repulsion may move a resting particle in one step, in thicknesses
+REPULSION_REACH = 0.1  # how far the repulsion may move a resting particle in one step, in thicknesses
 LIST_MARGIN = 2.0  # the pair list looks this many times the step's reach ahead, so it lasts several steps
 REST_SEPARATION = 2.0  # joined pairs closer than this many thicknesses at rest are one layer: not repelled
 PAIR_VERTEX_TRIANGLE = 0
