@@ -117,7 +117,8 @@ def _axial_pose(center: Vec3, axis: Vec3) -> tuple[FloatArray, FloatArray]:
     return np.asarray(center, dtype=np.float64), rotation_between(Z_AXIS, axis)
 
 
-def _row(*values: float) -> FloatArray:
+def shape_row(*values: float) -> FloatArray:
+    """Return shape parameters padded to a row of ``Model.collider_params`` (colliders and bodies)."""
     out = np.zeros(sdf.COLLIDER_PARAM_WIDTH)
     out[: len(values)] = values
     return out
@@ -139,7 +140,7 @@ class ColliderPlane(ColliderBase):
         return np.asarray(self.point, dtype=np.float64), rotation_between(Z_AXIS, self.normal)
 
     def shape_params(self):
-        return _row()
+        return shape_row()
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -154,7 +155,7 @@ class ColliderSphere(ColliderBase):
         return np.asarray(self.center, dtype=np.float64), np.eye(3)
 
     def shape_params(self):
-        return _row(self.radius)
+        return shape_row(self.radius)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -170,7 +171,7 @@ class ColliderBox(ColliderBase):
         return np.asarray(self.center, dtype=np.float64), rotation_matrix_xyz(self.rotation)
 
     def shape_params(self):
-        return _row(*(0.5 * np.asarray(self.size)))
+        return shape_row(*(0.5 * np.asarray(self.size)))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -187,7 +188,7 @@ class ColliderCylinder(ColliderBase):
         return _axial_pose(self.center, self.axis)
 
     def shape_params(self):
-        return _row(self.radius, 0.5 * self.height)
+        return shape_row(self.radius, 0.5 * self.height)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -205,7 +206,7 @@ class ColliderCapsule(ColliderBase):
         return 0.5 * (p0 + p1), rotation_between(Z_AXIS, axis)
 
     def shape_params(self):
-        return _row(self.radius, 0.5 * float(np.linalg.norm(np.subtract(self.p1, self.p0))))
+        return shape_row(self.radius, 0.5 * float(np.linalg.norm(np.subtract(self.p1, self.p0))))
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -222,7 +223,7 @@ class ColliderTorus(ColliderBase):
         return _axial_pose(self.center, self.axis)
 
     def shape_params(self):
-        return _row(self.major_radius, self.minor_radius)
+        return shape_row(self.major_radius, self.minor_radius)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -249,7 +250,7 @@ class ColliderMesh(ColliderBase):
 
     def shape_params(self):
         f = self.field
-        return _row(0.0, *f.values.shape, *f.origin, f.spacing, float(f.signed), f.margin)
+        return shape_row(0.0, *f.values.shape, *f.origin, f.spacing, float(f.signed), f.margin)
 
     def field_data(self):
         return f_order(self.field.values)

@@ -34,7 +34,7 @@ from clothsim.core.linalg import quaternion_from_matrix, rotation_matrix_xyz
 from clothsim.core.types import FloatArray
 from clothsim.geometry import sdf
 from clothsim.geometry.collider_meshes import collider_surface
-from clothsim.geometry.colliders import Vec3
+from clothsim.geometry.colliders import Vec3, shape_row
 from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
 from clothsim.sim.contacts import sweep
 
@@ -90,12 +90,6 @@ class BodyBase:
         return np.concatenate([self.center, q, self.velocity, self.angular_velocity]).astype(np.float64)
 
 
-def _row(*values: float) -> FloatArray:
-    out = np.zeros(sdf.COLLIDER_PARAM_WIDTH)
-    out[: len(values)] = values
-    return out
-
-
 @dataclass(frozen=True, kw_only=True)
 class BodySphere(BodyBase):
     """A solid sphere of uniform density."""
@@ -104,7 +98,7 @@ class BodySphere(BodyBase):
     kind: ClassVar[int] = sdf.KIND_SPHERE
 
     def shape_params(self):
-        return _row(self.radius)
+        return shape_row(self.radius)
 
     def inertia(self):
         return np.full(3, 0.4 * self.mass * self.radius**2)
@@ -118,7 +112,7 @@ class BodyBox(BodyBase):
     kind: ClassVar[int] = sdf.KIND_BOX
 
     def shape_params(self):
-        return _row(*(0.5 * np.asarray(self.size, dtype=np.float64)))
+        return shape_row(*(0.5 * np.asarray(self.size, dtype=np.float64)))
 
     def inertia(self):
         a, b, c = np.asarray(self.size, dtype=np.float64) ** 2
