@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 EGL    := libegl1 libegl-mesa0 libgl1-mesa-dri
 
-.PHONY: run test bench images system validator clean
+.PHONY: run test bench peers images system validator clean
 
 $(BIN)/clothsim: pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -31,9 +31,16 @@ test: $(BIN)/clothsim system validator
 
 bench: $(BIN)/clothsim system
 	$(BIN)/python benchmarks/step.py
+	$(BIN)/python benchmarks/floor.py
+	$(BIN)/python benchmarks/realtime.py
+	$(BIN)/python benchmarks/scaling.py
 	$(BIN)/python benchmarks/outputs.py
 	$(BIN)/python benchmarks/continuum.py
 	$(BIN)/python benchmarks/collision.py
+
+# clothsim against Warp, Newton, Taichi, pypbd and NumPy on one scene (their own environment): benchmarks/RESULTS.md
+peers: $(BIN)/clothsim
+	$(BIN)/python benchmarks/peers/run.py
 
 images: $(BIN)/clothsim system
 	$(BIN)/python scripts/render_readme_images.py

@@ -21,7 +21,7 @@ from clothsim.sim.state import initial_state
 from clothsim.solvers import SOLVERS, make_solver
 
 
-def sphere_scene(n: int) -> Model:
+def sphere_scene(n: int, *, self_collision: bool = False) -> Model:
     """The default scene at resolution n x n: a 1 m cloth over a sphere on a floor."""
     mesh = build_grid((n, n), (1.0, 1.0), center=(0.0, 0.0, 0.9))
     springs = grid_springs((n, n), mesh.x, 24)
@@ -32,6 +32,7 @@ def sphere_scene(n: int) -> Model:
         mass=0.2 * lumped_vertex_area(mesh.x, mesh.triangles),
         damping=0.5,
         colliders=(ColliderSphere(center=(0.0, 0.0, 0.35), radius=0.35), ColliderPlane()),
+        self_collision=self_collision,
     )
 
 

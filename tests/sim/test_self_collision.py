@@ -72,8 +72,10 @@ def test_a_sheet_thrown_at_another_never_passes_through(name):
             assert upper_below[-1]  # without self-collision the sheets pass through each other
 
 
-def test_the_step_bound_forbids_intersections_along_the_whole_step():
-    """Random large moves of two close sheets: after the pass, no point of the linear step intersects."""
+@pytest.mark.parametrize("common", [(0.0, 0.0, 0.0), (0.05, -0.03, -0.08)])
+def test_the_step_bound_forbids_intersections_along_the_whole_step(common):
+    """Random large moves of two close sheets, also on top of a common move of 10 cm: after the pass, no
+    point of the linear step intersects."""
     rng = np.random.default_rng(5)
     mesh = two_sheets(0.006)
     model = sheet_model(mesh)
@@ -82,12 +84,32 @@ def test_the_step_bound_forbids_intersections_along_the_whole_step():
     for _ in range(20):
         x_in = np.array(mesh.x) + rng.normal(scale=0.0005, size=mesh.x.shape)
         assert count_self_intersections(x_in, model.triangles) == 0
-        x_out = x_in + rng.normal(scale=0.01, size=x_in.shape)
+        x_out = x_in + rng.normal(scale=0.01, size=x_in.shape) + common
         raw_crossings += path_intersections(x_in, x_out, model.triangles, samples=8) > 0
         v = np.zeros_like(x_in)
         resolve_self_collisions(model, x_in, x_out, v, 1e-3, work, dynamic=True)
         assert path_intersections(x_in, x_out, model.triangles, samples=32) == 0
     assert raw_crossings >= 15  # the moves alone would have crossed
+
+
+def test_two_layers_moving_together_are_not_held_back():
+    """Two sheets 1.5 thicknesses apart fly at 30 m/s (12 mm a step, 2 pair distances) with small relative
+    moves: pair distances do not see the common motion, so the pass changes nothing and lists only near pairs."""
+    rng = np.random.default_rng(8)
+    mesh = two_sheets(1.5 * THICKNESS)
+    model = sheet_model(mesh)
+    work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
+    x_in = np.array(mesh.x)
+    for _ in range(5):
+        x_out = x_in + (0.0, 0.0, -0.012) + rng.normal(scale=0.00005, size=x_in.shape)
+        expected = x_out.copy()
+        v = np.zeros_like(x_in)
+        resolve_self_collisions(model, x_in, x_out, v, 4e-4, work, dynamic=True)
+        np.testing.assert_array_equal(x_out, expected)
+        assert not v.any()
+        x_in = x_out
+    # every pair within 2 mm of the margin: vertices of one sheet against the other's nearby triangles
+    assert work.pairs_found < 40 * model.particle_count
 
 
 @pytest.mark.parametrize("gap", [0.0038, 0.001])

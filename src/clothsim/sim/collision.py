@@ -53,7 +53,8 @@ class CollisionPass:
         if model.self_collision:
             if self._model is not model:
                 self._model, self._self_work = model, SelfCollisionWorkspace(model.particle_count, model.triangle_count)
-            resolve_self_collisions(model, state_in.x, state_out.x, state_out.v, dt, self._self_work, dynamic=dynamic)
+            resolve_self_collisions(model, state_in.x, state_out.x, state_out.v, dt, self._self_work, dynamic=dynamic,
+                                    collider_pose=state_out.collider_pose)  # fmt: skip
             self.self_contacts = self._self_work.contacts
             self.capped = max(self.capped, self._self_work.capped)
             if model.body_count:

@@ -2,23 +2,31 @@
 
 After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
 
-1. Reach: each particle may move its step plus ``REPULSION_REACH * thickness`` (room for the push
-   below), at most ``SAFE_FRACTION * SEARCH_CAP`` mean edge lengths (a speed cap; a run that hits it
-   is diagnosed as a runaway).
+0. Common motion: distances between features do not change when the whole cloth translates, so every
+   move below is taken relative to the cloth's mean move u over the step (``_common_move``; u = 0 when a
+   particle is pinned, which cannot follow it). A falling or thrown cloth costs what a resting one does.
+   A clamp (step 5) pulls a particle towards ``x_in + u``; if that puts one held by a collider deeper into
+   it, the pass is made again with u = 0, where a clamp pulls back along the particle's own step.
+1. Reach: each particle may move its step (relative to u) plus ``REPULSION_REACH * thickness`` (room for
+   the push below), at most ``SAFE_FRACTION * SEARCH_CAP`` mean edge lengths (a speed cap; a run that
+   hits it is diagnosed as a runaway).
 2. Broad phase: every vertex-triangle and edge-edge pair that shares no vertex and is closer than
-   ``thickness + 2 margin`` at ``x_in``, from the triangles' bounding boxes grown by
+   ``thickness + margin_A + margin_B`` at ``x_in``, from the triangles' bounding boxes grown by
    ``thickness / 2 + margin`` in a spatial hash (Teschner et al. 2003, "Optimized spatial hashing for
-   collision detection of deformable objects"). Each vertex and edge is owned by one of its
-   triangles, so each pair is found once. The list is kept while no particle has drifted so far
-   from where it was made that a pair outside it could come within reach: ``drift + reach /
-   SAFE_FRACTION <= margin``, with ``margin = LIST_MARGIN * reach / SAFE_FRACTION + thickness`` when made.
+   collision detection of deformable objects"); a feature's margin is the largest of its vertices',
+   ``LIST_MARGIN * reach / SAFE_FRACTION + thickness`` when the list is made, so a resting part of the
+   cloth lists few pairs however fast another part moves. Each vertex and edge is owned by one of its
+   triangles, so each pair is found once. The list is kept while no feature has drifted so far
+   (relative to the cloth's mean drift) from where it was made that a pair outside it could come
+   within reach: ``drift + reach / SAFE_FRACTION <= margin`` for every vertex, edge and triangle.
 3. Step bound: each listed pair's distance d at ``x_in`` bounds each of its vertices' displacement
-   over the step to ``SAFE_FRACTION * d`` (and to its reach). A point of a feature is a fixed convex
-   combination of its vertices, so two features d apart approach by at most ``2 SAFE_FRACTION d < d``
-   during the (linear) step: no vertex passes through a triangle and no edge through an edge, hence no
-   two triangles that share no vertex come to intersect, whatever the speed (Wu, Kavan and Yuksel
-   2020, "A safe and fast repulsion method for GPU-based cloth self collisions"). A state without
-   intersections stays without them.
+   relative to u over the step to ``SAFE_FRACTION * d`` (and to its reach). A point of a feature is a
+   fixed convex combination of its vertices and the gap between two points is ``sum_k c_k x_k`` with
+   ``sum_k c_k = 0`` and ``sum_k |c_k| = 2`` (step 4), so u cancels and two features d apart approach
+   by at most ``2 SAFE_FRACTION d < d`` during the (linear) step: no vertex passes through a triangle
+   and no edge through an edge, hence no two triangles that share no vertex come to intersect,
+   whatever the speed (Wu, Kavan and Yuksel 2020, "A safe and fast repulsion method for GPU-based
+   cloth self collisions"). A state without intersections stays without them.
 4. Repulsion: pairs closer than ``thickness`` at ``x_out`` are pushed apart along the line between
    their closest points to ``thickness`` (Gauss-Seidel, ``SELF_ITERATIONS`` sweeps), with weights
    ``c_k`` (1 and minus the barycentric weights, or the edges' ``1 - s, s, -(1 - t), -t``) that sum
@@ -26,8 +34,8 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
    from the pair's relative tangential motion over the step. Pairs of one layer (joined by an edge
    and closer than ``REST_SEPARATION`` thicknesses at rest) are not pushed: their in-plane
    compression is the membrane's business.
-5. The bound is applied last (displacements longer than it are shortened), then the velocities of
-   a dynamic solver change by ``dx / dt``.
+5. The bound is applied last (displacements relative to u longer than it are shortened), then the
+   velocities of a dynamic solver change by ``dx / dt``.
 
 Next to another layer a vertex moves at most ``SAFE_FRACTION * thickness`` per step. The thickness
 should stay below half the mean edge length, or a layer's own neighbours act as other layers.
@@ -36,13 +44,16 @@ should stay below half the mean edge length, or a layer's own neighbours act as 
 import numpy as np
 from numba import njit, prange
 
+from clothsim.geometry.motion import to_local
 from clothsim.geometry.proximity import point_triangle_closest, segment_segment_closest
+from clothsim.geometry.sdf import shape_sdf
 
 SAFE_FRACTION = 0.4  # < 1/2: the share of a pair's distance each of its vertices may move in a step
 SEARCH_CAP = 2.0  # the speed cap: at most SAFE_FRACTION * SEARCH_CAP mean rest edge lengths per step
 SELF_ITERATIONS = 4  # Gauss-Seidel sweeps of the repulsion
 REPULSION_REACH = 0.1  # how far the repulsion may move a resting particle in one step, in thicknesses
 LIST_MARGIN = 2.0  # the pair list looks this many times the step's reach ahead, so it lasts several steps
+REPULSION_SPAN = 1.5  # pairs closer than this many thicknesses at a step's end are swept by the repulsion
 REST_SEPARATION = 2.0  # joined pairs closer than this many thicknesses at rest are one layer: not repelled
 PAIR_VERTEX_TRIANGLE = 0
 PAIR_EDGE_EDGE = 1
@@ -74,10 +85,18 @@ class SelfCollisionWorkspace:
         self.bound = np.zeros(particle_count)
         self.reach = np.zeros(particle_count)
         self.list_reach = np.zeros(particle_count)
+        self.margin = np.zeros(particle_count)
         self.x_listed = np.zeros((particle_count, 3))
         self.rest_distance = np.zeros(4 * triangle_count)
-        self.listed, self.margin, self.lists = False, 0.0, 0
+        self.list_distance = np.zeros(4 * triangle_count)
+        self.near = np.zeros(4 * triangle_count, dtype=np.int64)
+        self.listed, self.lists = False, 0
         self.x_before = np.zeros((particle_count, 3))
+        self.v_before = np.zeros((particle_count, 3))
+        self.clamped = np.zeros(particle_count, dtype=np.bool_)
+        self.move, self.drift_move = np.zeros(3), np.zeros(3)
+        self.drift = np.zeros(particle_count)
+        self.sides = np.zeros(triangle_count)
         self.contacts = 0
         self.pairs_found = 0
         self.capped = 0
@@ -88,38 +107,75 @@ class SelfCollisionWorkspace:
             self.pairs = np.zeros((size, 3), dtype=np.int32)
             self.distance = np.zeros(size)
             self.rest_distance = np.zeros(size)
+            self.list_distance = np.zeros(size)
+            self.near = np.zeros(size, dtype=np.int64)
             self.active = np.zeros(size, dtype=np.int64)
 
 
 def resolve_self_collisions(
-    model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorkspace, *, dynamic: bool
+    model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorkspace, *, dynamic: bool, collider_pose=None
 ) -> None:
     """Apply the self-collision pass (module docstring) to the step ``x_in -> x_out`` [m], in place.
 
-    ``v_out`` [m/s] gains ``dx / dt`` for every change dx when ``dynamic``.
+    ``v_out`` [m/s] gains ``dx / dt`` for every change dx when ``dynamic``. ``collider_pose``: the colliders'
+    poses at the step's end (``State.collider_pose``), needed when the model has colliders.
     """
     work.x_before[:] = x_out
-    work.capped = _vertex_reach(x_in, x_out, model.inv_mass, REPULSION_REACH * model.thickness,
+    work.v_before[:] = v_out
+    _common_move(x_in, x_out, model.inv_mass, work.move)
+    clamped = _bounded_pass(model, x_in, x_out, v_out, dt, work, dynamic)
+    # a clamp pulls a particle towards x_in + u, which for a particle held by a collider may lie inside it:
+    # then the pass is made again in the fixed frame, where a clamp pulls back along the particle's own step
+    if clamped and work.move.any() and model.collider_kind.shape[0]:
+        if _sank(x_out, work.x_before, work.clamped, model.collider_kind, model.collider_params, model.collider_data,
+                 collider_pose, model.collider_thickness):  # fmt: skip
+            x_out[:] = work.x_before
+            v_out[:] = work.v_before
+            work.move[:] = 0.0
+            _bounded_pass(model, x_in, x_out, v_out, dt, work, dynamic)
+
+
+def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorkspace, dynamic: bool) -> int:
+    """Steps 1-5 of the module docstring relative to ``work.move``; return how many particles the bound clamped."""
+    move = work.move
+    work.capped = _vertex_reach(x_in, x_out, move, model.inv_mass, REPULSION_REACH * model.thickness,
                                 SAFE_FRACTION * SEARCH_CAP * model.mean_edge_length, work.reach)  # fmt: skip
     # the pair list stays valid while no pair outside it can have come within reach
-    reach = float(work.reach.max()) / SAFE_FRACTION
-    if not work.listed or _largest_drift(x_in, work.x_listed) + reach > work.margin:
-        work.margin = LIST_MARGIN * reach + model.thickness
-        work.list_reach[:] = SAFE_FRACTION * work.margin
+    if not work.listed or _list_expired(model.triangles, model.edges, x_in, work.x_listed, model.inv_mass, work.reach,
+                                        work.margin, SAFE_FRACTION, work.drift_move, work.drift):  # fmt: skip
+        _list_margins(work.reach, SAFE_FRACTION, LIST_MARGIN, model.thickness, work.margin, work.list_reach)
         _list_pairs(model, x_in, work)
-    total = work.pairs_found
-    pairs = work.pairs[:total]
-    _pair_distances(pairs, model.triangles, model.edges, x_in, work.distance)
+    pairs = work.pairs[: work.pairs_found]
+    near = _near_pairs(pairs, model.triangles, model.edges, x_in, work.list_distance, work.drift, work.reach,
+                       SAFE_FRACTION, REPULSION_SPAN * model.thickness, work.distance, work.near)  # fmt: skip
     work.bound[:] = work.reach
-    _vertex_bounds(pairs, model.triangles, model.edges, work.distance, SAFE_FRACTION, work.bound)
-    work.contacts = _repel(pairs, model.triangles, model.edges, x_in, x_out, model.inv_mass, model.thickness,
-                           model.self_friction, work.rest_distance, work.active)  # fmt: skip
-    _apply_bound(x_in, x_out, v_out, work.x_before, work.bound, dt if dynamic else 0.0)
+    _vertex_bounds(pairs, work.near[:near], model.triangles, model.edges, work.distance, SAFE_FRACTION, work.bound)
+    work.contacts = _repel(pairs, work.near[:near], model.triangles, model.edges, x_in, x_out, model.inv_mass,
+                           model.thickness, model.self_friction, work.rest_distance, work.active)  # fmt: skip
+    return _apply_bound(x_in, x_out, v_out, work.x_before, move, work.bound, dt if dynamic else 0.0, work.clamped)
+
+
+@njit(cache=True)
+def _sank(x, x_before, clamped, kind, params, data, pose, thickness):
+    """Whether a clamped particle ended deeper inside a collider's offset surface than the solver left it."""
+    for p in range(x.shape[0]):
+        if not clamped[p]:
+            continue
+        for c in range(kind.shape[0]):
+            lx, ly, lz = to_local(pose[c], x[p, 0], x[p, 1], x[p, 2])
+            phi = shape_sdf(kind[c], params[c], data, lx, ly, lz)[0]
+            if phi >= thickness[c]:
+                continue
+            bx, by, bz = to_local(pose[c], x_before[p, 0], x_before[p, 1], x_before[p, 2])
+            if phi < min(shape_sdf(kind[c], params[c], data, bx, by, bz)[0], thickness[c]) - 1e-9:
+                return True
+    return False
 
 
 def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
     """Find every feature pair whose grown boxes (``work.list_reach``) overlap at ``x_in``, and their rest distances."""
-    cell = _triangle_boxes(x_in, model.triangles, work.list_reach, SAFE_FRACTION, model.thickness, work.lo, work.hi)
+    cell = _triangle_boxes(x_in, model.triangles, work.list_reach, SAFE_FRACTION, model.thickness, work.lo, work.hi,
+                           work.sides)  # fmt: skip
     _bin_triangles(work.lo, work.hi, work.lo.min(axis=0), cell, work.table_size, work.triangle_cell,
                    work.bucket_offset, work.bucket_entry)  # fmt: skip
     while True:
@@ -134,6 +190,8 @@ def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
     work.reserve(total)
     _compact(work.found, work.count, work.pair_offset, work.pairs)
     _pair_distances(work.pairs[:total], model.triangles, model.edges, model.x_rest, work.rest_distance)
+    _pair_distances(work.pairs[:total], model.triangles, model.edges, x_in, work.list_distance)
+    work.drift[:] = 0.0
     _mark_one_layer(work.pairs[:total], model.triangles, model.edges, model.edge_neighbour_offset,
                     model.edge_neighbour, REST_SEPARATION * model.thickness, work.rest_distance)  # fmt: skip
     work.pairs_found, work.listed = total, True
@@ -175,18 +233,66 @@ def _mark_one_layer(pairs, triangles, edges, offset, neighbour, separation, rest
 
 
 @njit(cache=True, parallel=True)
-def _largest_drift(x, x_listed):
-    """max |x - x_listed| [m]."""
-    drift = np.zeros(x.shape[0])
-    for p in prange(x.shape[0]):
-        dx, dy, dz = x[p, 0] - x_listed[p, 0], x[p, 1] - x_listed[p, 1], x[p, 2] - x_listed[p, 2]
-        drift[p] = np.sqrt(dx * dx + dy * dy + dz * dz)
-    return drift.max() if drift.size else 0.0
+def _common_move(x_from, x_to, inv_mass, move):
+    """move = the mean displacement [m] of the free particles from x_from to x_to, or zero if a particle is pinned."""
+    sx, sy, sz, free = 0.0, 0.0, 0.0, 0
+    for p in prange(x_from.shape[0]):
+        if inv_mass[p] > 0.0:
+            sx += x_to[p, 0] - x_from[p, 0]
+            sy += x_to[p, 1] - x_from[p, 1]
+            sz += x_to[p, 2] - x_from[p, 2]
+            free += 1
+    move[:] = 0.0
+    if free == x_from.shape[0] and free > 0:
+        move[0], move[1], move[2] = sx / free, sy / free, sz / free
 
 
 @njit(cache=True, parallel=True)
-def _vertex_reach(x_in, x_out, inv_mass, slack, cap, reach):
-    """reach[p] = how far [m] particle p may move unless a pair bounds it: its move plus ``slack``, <= ``cap``.
+def _list_margins(reach, fraction, list_margin, thickness, margin, list_reach):
+    """margin[p] = ``list_margin * reach[p] / fraction + thickness`` [m], how far p may drift before the list is
+    made again; list_reach = what grows the boxes by ``thickness / 2 + margin`` (``_pad``)."""
+    for p in prange(reach.shape[0]):
+        margin[p] = list_margin * reach[p] / fraction + thickness
+        list_reach[p] = fraction * margin[p]
+
+
+@njit(cache=True, inline="always")
+def _feature_holds(margin, drift, reach, fraction, a, b, c):
+    """Whether a feature of vertices a, b, c (repeated for a vertex or an edge) keeps its listed pairs valid:
+    its largest margin covers its largest drift plus its largest reach / fraction."""
+    room = max(margin[a], margin[b], margin[c])
+    need = max(drift[a], drift[b], drift[c]) + max(reach[a], reach[b], reach[c]) / fraction
+    return room >= need
+
+
+@njit(cache=True, parallel=True)
+def _list_expired(triangles, edges, x, x_listed, inv_mass, reach, margin, fraction, u, drift):
+    """Whether a pair outside the list may have come within reach: a feature's drift since the list was made
+    (relative to the common drift u) plus its reach / fraction outgrew its margin. u and drift are scratch.
+
+    Two features A, B not listed were farther apart than ``thickness + margin_A + margin_B`` (their pads); their
+    distance shrank by at most ``drift_A + drift_B`` (weights summing to 1 on each side), and they matter this
+    step only when closer than ``thickness + (reach_A + reach_B) / fraction``.
+    """
+    _common_move(x_listed, x, inv_mass, u)
+    for p in prange(x.shape[0]):
+        dx, dy, dz = x[p, 0] - x_listed[p, 0] - u[0], x[p, 1] - x_listed[p, 1] - u[1], x[p, 2] - x_listed[p, 2] - u[2]
+        drift[p] = np.sqrt(dx * dx + dy * dy + dz * dz)
+    broken = 0
+    for p in prange(x.shape[0]):
+        broken += not _feature_holds(margin, drift, reach, fraction, p, p, p)
+    for t in prange(triangles.shape[0]):
+        broken += not _feature_holds(margin, drift, reach, fraction, triangles[t, 0], triangles[t, 1], triangles[t, 2])
+    for e in prange(edges.shape[0]):
+        a, b = edges[e, 0], edges[e, 1]
+        broken += not _feature_holds(margin, drift, reach, fraction, a, b, b)
+    return broken > 0
+
+
+@njit(cache=True, parallel=True)
+def _vertex_reach(x_in, x_out, move, inv_mass, slack, cap, reach):
+    """reach[p] = how far [m] particle p may move relative to ``move`` unless a pair bounds it: that move plus
+    ``slack``, <= ``cap``.
 
     Returns how many particles the cap held back.
     """
@@ -194,10 +300,12 @@ def _vertex_reach(x_in, x_out, inv_mass, slack, cap, reach):
     for p in prange(x_in.shape[0]):
         reach[p] = 0.0
         if inv_mass[p] > 0.0:
-            dx, dy, dz = x_out[p, 0] - x_in[p, 0], x_out[p, 1] - x_in[p, 1], x_out[p, 2] - x_in[p, 2]
-            move = np.sqrt(dx * dx + dy * dy + dz * dz)
-            reach[p] = min(move + slack, cap)
-            if move > cap:
+            dx = x_out[p, 0] - x_in[p, 0] - move[0]
+            dy = x_out[p, 1] - x_in[p, 1] - move[1]
+            dz = x_out[p, 2] - x_in[p, 2] - move[2]
+            relative = np.sqrt(dx * dx + dy * dy + dz * dz)
+            reach[p] = min(relative + slack, cap)
+            if relative > cap:
                 capped += 1
     return capped
 
@@ -209,9 +317,8 @@ def _pad(reach, fraction, thickness, p):
 
 
 @njit(cache=True, parallel=True)
-def _triangle_boxes(x, triangles, reach, fraction, thickness, lo, hi):
+def _triangle_boxes(x, triangles, reach, fraction, thickness, lo, hi, sides):
     """Bounding boxes of the triangles grown by their pads; return the hash cell size, the largest box side [m]."""
-    sides = np.zeros(triangles.shape[0])
     for t in prange(triangles.shape[0]):
         a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
         pad = max(_pad(reach, fraction, thickness, a), _pad(reach, fraction, thickness, b),
@@ -385,36 +492,68 @@ def _pair_distances(pairs, triangles, edges, x, distance):
         distance[k] = np.sqrt(_stencil(pairs[k], triangles, edges, x)[8])
 
 
+@njit(cache=True, inline="always")
+def _pair_vertices(pair, triangles, edges):
+    """The pair's particles: (i0, i0) and (i1, i2, i3) for a vertex and a triangle, (i0, i1) and (i2, i3) for edges."""
+    if pair[0] == PAIR_VERTEX_TRIANGLE:
+        tri = pair[2]
+        return pair[1], pair[1], triangles[tri, 0], triangles[tri, 1], triangles[tri, 2]
+    e, f = pair[1], pair[2]
+    return edges[e, 0], edges[e, 1], edges[f, 0], edges[f, 1], edges[f, 1]
+
+
 @njit(cache=True)
-def _vertex_bounds(pairs, triangles, edges, distance, fraction, bound):
-    """bound[i] = min(bound[i], fraction * the distance [m] of each pair involving vertex i)."""
+def _near_pairs(pairs, triangles, edges, x, list_distance, drift, reach, fraction, span, distance, near):
+    """Write the indices of the pairs that may bound a vertex or be repelled this step into ``near``, their
+    distances at x [m] into ``distance``; return how many.
+
+    A pair cannot do either while it is farther than ``span + (reach_A + reach_B) / fraction``; its distance
+    is at least the listed distance less ``drift_A + drift_B``, which settles most pairs without geometry.
+    """
+    count = 0
     for k in range(pairs.shape[0]):
-        d = fraction * distance[k]
-        if pairs[k, 0] == PAIR_VERTEX_TRIANGLE:
-            tri = pairs[k, 2]
-            i0, i1, i2, i3 = pairs[k, 1], triangles[tri, 0], triangles[tri, 1], triangles[tri, 2]
-        else:
-            i0, i1, i2, i3 = edges[pairs[k, 1], 0], edges[pairs[k, 1], 1], edges[pairs[k, 2], 0], edges[pairs[k, 2], 1]
-        bound[i0] = min(bound[i0], d)
-        bound[i1] = min(bound[i1], d)
-        bound[i2] = min(bound[i2], d)
-        bound[i3] = min(bound[i3], d)
+        a0, a1, b0, b1, b2 = _pair_vertices(pairs[k], triangles, edges)
+        lower = list_distance[k] - max(drift[a0], drift[a1]) - max(drift[b0], drift[b1], drift[b2])
+        need = span + (max(reach[a0], reach[a1]) + max(reach[b0], reach[b1], reach[b2])) / fraction
+        if lower >= need:
+            continue
+        near[count] = k
+        count += 1
+    _near_distances(pairs, near[:count], triangles, edges, x, distance)
+    return count
+
+
+@njit(cache=True, parallel=True)
+def _near_distances(pairs, near, triangles, edges, x, distance):
+    for a in prange(near.shape[0]):
+        k = near[a]
+        distance[k] = np.sqrt(_stencil(pairs[k], triangles, edges, x)[8])
 
 
 @njit(cache=True)
-def _repel(pairs, triangles, edges, x_in, x, inv_mass, thickness, friction, rest_distance, active):
-    """Push pairs closer than ``thickness`` apart, with friction (module docstring); return how many were.
+def _vertex_bounds(pairs, near, triangles, edges, distance, fraction, bound):
+    """bound[i] = min(bound[i], fraction * the distance [m] of each near pair involving vertex i)."""
+    for k in near:
+        d = fraction * distance[k]
+        for i in _pair_vertices(pairs[k], triangles, edges):
+            bound[i] = min(bound[i], d)
+
+
+@njit(cache=True)
+def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction, rest_distance, active):
+    """Push near pairs closer than ``thickness`` apart, with friction (module docstring); return how many were.
 
     Pairs of one layer (``rest_distance`` -1, ``_mark_one_layer``) are skipped.
     """
     # the pairs near enough to matter; later sweeps visit only those
     count = 0
     contacts = 0
-    for k in range(pairs.shape[0]):
+    span2 = (REPULSION_SPAN * thickness) ** 2
+    for k in near:
         if rest_distance[k] < 0.0:
             continue
         d2 = _stencil(pairs[k], triangles, edges, x)[8]
-        if d2 < 2.25 * thickness * thickness:
+        if d2 < span2:
             active[count] = k
             count += 1
             contacts += d2 < thickness * thickness
@@ -454,19 +593,26 @@ def _repel(pairs, triangles, edges, x_in, x, inv_mass, thickness, friction, rest
 
 
 @njit(cache=True, parallel=True)
-def _apply_bound(x_in, x_out, v_out, x_before, bound, dt):
-    """Shorten every displacement to ``bound`` [m]; v += (x_out - x_before) / dt unless dt is 0."""
+def _apply_bound(x_in, x_out, v_out, x_before, move, bound, dt, clamped):
+    """Shorten every displacement relative to ``move`` to ``bound`` [m]; v += (x_out - x_before) / dt unless dt is 0.
+
+    ``clamped[p]`` says whether p was shortened; returns how many were.
+    """
+    count = 0
     for p in prange(x_in.shape[0]):
-        dx, dy, dz = x_out[p, 0] - x_in[p, 0], x_out[p, 1] - x_in[p, 1], x_out[p, 2] - x_in[p, 2]
+        dx = x_out[p, 0] - x_in[p, 0] - move[0]
+        dy = x_out[p, 1] - x_in[p, 1] - move[1]
+        dz = x_out[p, 2] - x_in[p, 2] - move[2]
         length = np.sqrt(dx * dx + dy * dy + dz * dz)
         limit = bound[p]
+        clamped[p] = length > limit
         if length > limit:
             scale = limit / length
-            x_out[p, 0], x_out[p, 1], x_out[p, 2] = (
-                x_in[p, 0] + scale * dx,
-                x_in[p, 1] + scale * dy,
-                x_in[p, 2] + scale * dz,
-            )
+            x_out[p, 0] = x_in[p, 0] + move[0] + scale * dx
+            x_out[p, 1] = x_in[p, 1] + move[1] + scale * dy
+            x_out[p, 2] = x_in[p, 2] + move[2] + scale * dz
+            count += 1
         if dt > 0.0:
             for k in range(3):
                 v_out[p, k] += (x_out[p, k] - x_before[p, k]) / dt
+    return count

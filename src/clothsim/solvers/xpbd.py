@@ -67,7 +67,7 @@ class SolverXPBD:
             state_in.x, state_in.v, state_out.x, state_out.v, model.inv_mass, model.gravity,
             model.triangles, model.vertex_triangle_offset, model.vertex_triangle,
             model.force_kind, model.force_params, model.force_gusts,
-            model.springs, model.rest_length, model.stiffness, model.spring_colours[0], model.spring_colours[1],
+            work["springs"], work["rest_length"], work["stiffness"], model.spring_colours[1],
             model.membrane_dm_inv, model.membrane_area, model.membrane_matrix,
             model.triangle_colours[0], model.triangle_colours[1],
             model.bend_element, model.bend_weight, model.bend_stiffness, model.bend_colours[0], model.bend_colours[1],
@@ -76,12 +76,12 @@ class SolverXPBD:
             work["spring_lambda"], work["triangle_lambda"], work["bend_lambda"], work["residual"],
             model.damping, state_in.t, dt, self.iterations,
         )  # fmt: skip
-        work["last_residual"] = float(work["residual"].max()) if work["residual"].size else 0.0
         self.collisions.apply(model, state_in, state_out, dt)
 
     def residual(self, model: Model) -> float:
         """Return the last step's largest stretch-constraint residual ``|C + lambda / K|`` in strain [-]."""
-        return self._workspace_for(model)["last_residual"]
+        residual = self._workspace_for(model)["residual"]
+        return float(residual.max()) if residual.size else 0.0
 
     def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
         """XPBD has no stability limit on dt; it warns about nothing."""
@@ -92,13 +92,17 @@ class SolverXPBD:
         work = self._workspace
         if work.get("model") is not model:
             work.clear()
+            order = model.spring_colours[0]
             work.update(
                 model=model,
+                # the springs in colour order, so that each colour's sweep streams through memory
+                springs=np.ascontiguousarray(model.springs[order]),
+                rest_length=np.ascontiguousarray(model.rest_length[order]),
+                stiffness=np.ascontiguousarray(model.stiffness[order]),
                 spring_lambda=np.zeros(model.spring_count),
                 triangle_lambda=np.zeros((len(model.membrane_area), 3)),
                 bend_lambda=np.zeros((model.bend_count, 3)),
                 residual=np.zeros(model.spring_count + len(model.membrane_area)),
-                last_residual=0.0,
             )
         return work
 
@@ -106,13 +110,13 @@ class SolverXPBD:
 @njit(cache=True, parallel=True)
 def xpbd_step(
     x_in, v_in, x_out, v_out, inv_mass, gravity, triangles, vertex_triangle_offset, vertex_triangle,
-    force_kind, force_params, force_gusts, springs, rest_length, stiffness, spring_order, spring_offsets,
+    force_kind, force_params, force_gusts, springs, rest_length, stiffness, spring_offsets,
     membrane_dm_inv, membrane_area, membrane_matrix, triangle_order, triangle_offsets,
     bend_element, bend_weight, bend_stiffness, bend_order, bend_offsets,
     collider_kind, collider_params, collider_data, pose_in, pose_out, collider_thickness, collider_friction,
     spring_lambda, triangle_lambda, bend_lambda, residual, damping, t, dt, iterations,
 ):  # fmt: skip
-    """Advance every particle one XPBD step (see SolverXPBD)."""
+    """Advance every particle one XPBD step (see SolverXPBD); the spring arrays are in colour order."""
     # predict
     for p in prange(x_in.shape[0]):
         w = inv_mass[p]
@@ -138,8 +142,7 @@ def xpbd_step(
     for iteration in range(iterations):
         last = iteration == iterations - 1
         for colour in range(spring_offsets.shape[0] - 1):
-            for entry in prange(spring_offsets[colour], spring_offsets[colour + 1]):
-                s = spring_order[entry]
+            for s in prange(spring_offsets[colour], spring_offsets[colour + 1]):
                 r = _project_spring(x_out, inv_mass, springs[s, 0], springs[s, 1], rest_length[s],
                                     dt2 * stiffness[s], spring_lambda, s)  # fmt: skip
                 if last:
