@@ -1,11 +1,11 @@
 """Real time: one simulated second of the default scene at N = 128, in wall seconds, solver by solver.
 
-The default scene (``clothsim run``: a 1 m cloth over a sphere on a floor, 24-neighbour springs) at
-128 x 128, 60 frames of 1/60 s, each dynamic solver at a few substep counts, with self-collision off and on.
-A run counts as right when its cloth ends where the symplectic Euler reference at 160 substeps (0.7 of its
-stability limit) ends: mean height within 2 cm, top within 1 cm, largest spring strain within 0.05. The
-kernels are compiled (a first frame) before the clock starts; no files are written.
-Run: ``.venv/bin/python benchmarks/realtime.py``.
+The default scene (``clothsim run``: a 1 m cloth over a sphere on a floor, 24-neighbour springs, kept as
+springs for every solver) at 128 x 128, 60 frames of 1/60 s, each dynamic solver at a few substep counts,
+with self-collision off and on. A run counts as right when its cloth ends where the symplectic Euler
+reference at 160 substeps (0.7 of its stability limit) ends: mean height within 2 cm, top within 1 cm,
+largest spring strain within 0.05. The kernels are compiled (a first frame) before the clock starts; no
+files are written. Run: ``.venv/bin/python benchmarks/realtime.py``.
 """
 
 import argparse
@@ -18,8 +18,10 @@ from clothsim.run import build_simulation
 from clothsim.sim.simulate import simulate
 
 MEAN_TOLERANCE, TOP_TOLERANCE, STRAIN_TOLERANCE = 0.02, 0.01, 0.05
-CASES = [("symplectic_euler", 160), ("xpbd", 5), ("xpbd", 10), ("xpbd", 20), ("implicit_euler", 2),
-         ("implicit_euler", 4)]  # fmt: skip
+# implicit_euler is left out: at N = 128 its conjugate gradients miss their tolerance and it falls back to
+# sparse LU, minutes per simulated second
+CASES = [("symplectic_euler", 160), ("xpbd", 5), ("xpbd", 10), ("xpbd", 20), ("xpbd", 40)]
+SELF_COLLISION_CASES = [("xpbd", 10), ("xpbd", 40)]
 
 
 def strain(model, x) -> float:
@@ -29,8 +31,9 @@ def strain(model, x) -> float:
 
 def one_second(n: int, solver: str, substeps: int, self_collision: bool) -> tuple[float, np.ndarray, object]:
     """Return (wall seconds for frames 2..61, final positions, model)."""
-    overrides = [f"cloth.resolution=[{n}, {n}]", f'solver.name="{solver}"', f"solver.substeps={substeps}",
-                 f"cloth.self_collision={str(self_collision).lower()}", "output.frames=62"]  # fmt: skip
+    overrides = [f"cloth.resolution=[{n}, {n}]", 'cloth.model="springs"', f'solver.name="{solver}"',
+                 f"solver.substeps={substeps}", f"cloth.self_collision={str(self_collision).lower()}",
+                 "output.frames=62"]  # fmt: skip
     sim = build_simulation(load_scene("sphere", overrides))
     run = simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps, frame_count=62)
     next(run)
@@ -49,8 +52,8 @@ def main() -> None:
     print(f"{'solver':>17} {'substeps':>8} {'self-coll.':>10} {'wall [s]':>9} {'steps/s':>9} {'mean z':>7} "
           f"{'top z':>6} {'strain':>7}  right?")  # fmt: skip
     reference = None
-    for self_collision in (False, True):
-        for solver, substeps in CASES:
+    for self_collision, cases in ((False, CASES), (True, SELF_COLLISION_CASES)):
+        for solver, substeps in cases:
             wall, x, model = one_second(args.n, solver, substeps, self_collision)
             measures = (x[:, 2].mean(), x[:, 2].max(), strain(model, x))
             if reference is None:

@@ -131,7 +131,9 @@ def report(engines, labels, runs, checks, timings, sizes) -> str:
         "stability limit); the others the substeps named. Self-collision off (no peer has it).",
         "`sim s/s` is simulated seconds per wall second (steps/s x dt); `first step` is the first step's wall time,",
         "compiling or loading kernels, not in the timing; `x clothsim` is clothsim's best sim s/s at that N over the",
-        "engine's (above 1: clothsim is faster).",
+        "engine's (above 1: clothsim is faster); `x same method` is the same with clothsim's engine of the engine's",
+        "kind (explicit: clothsim symplectic Euler at the same dt, so also the steps/s ratio; the others: clothsim",
+        "XPBD).",
         "",
         "## Engines",
         "",
@@ -149,18 +151,20 @@ def report(engines, labels, runs, checks, timings, sizes) -> str:
         best = max((timings[(c, n)].get("sim_seconds_per_second", 0.0) for c in CLOTHSIM if (c, n) in timings),
                    default=0.0)  # fmt: skip
         lines += ["", f"## N = {n} ({n * n:,} particles)", "",
-                  "| engine | substeps | steps/s | sim s/s | x clothsim | first step [s] |",
-                  "|---|---:|---:|---:|---:|---:|"]  # fmt: skip
+                  "| engine | substeps | steps/s | sim s/s | x clothsim | x same method | first step [s] |",
+                  "|---|---:|---:|---:|---:|---:|---:|"]  # fmt: skip
         for e in engines:
             r = timings.get((e, n))
             if r is None:
                 continue
             if "error" in r:
-                lines.append(f"| {labels[e]} | | {r['error']} | | | |")
+                lines.append(f"| {labels[e]} | | {r['error']} | | | | |")
                 continue
-            ratio = best / r["sim_seconds_per_second"] if r["sim_seconds_per_second"] else float("inf")
+            ratio = best / r["sim_seconds_per_second"]
+            twin = timings.get((CLOTHSIM[0] if r["same_math"] else CLOTHSIM[1], n), {})
+            same = twin.get("sim_seconds_per_second", 0.0) / r["sim_seconds_per_second"]
             lines.append(f"| {labels[e]} | {r['substeps']} | {r['steps_per_second']:,.0f} | "
-                         f"{r['sim_seconds_per_second']:.3g} | {ratio:.2f} | "
+                         f"{r['sim_seconds_per_second']:.3g} | {ratio:.2f} | {same:.2f} | "
                          f"{r['first_step_seconds']:.2f} |")  # fmt: skip
     lines += ["", f"## Same motion? (N = {CHECK_N}, {CHECK_FRAMES} frames, against NumPy)", "",
               f"Same math: the largest particle distance at frame {MATCH_FRAME} must stay below {MATCH_TOLERANCE:g} m.",

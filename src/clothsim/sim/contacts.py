@@ -13,6 +13,10 @@ from clothsim.geometry.sdf import shape_sdf
 
 TRACE_ITERATIONS = 48
 TRACE_SAFETY = 0.9  # step this fraction of the distance bound: margin for sampled fields
+# the trace stops this fraction of the thickness short of the offset surface: a grazing step closes the gap by
+# a factor (1 - TRACE_SAFETY sin(angle)) per iteration, so an exact hit would cost every resting particle
+# TRACE_ITERATIONS distance evaluations; the push to the surface below makes up the difference
+TRACE_TOLERANCE = 0.01
 PUSH_ITERATIONS = 3  # exact shapes need one push; sampled fields, whose gradient bends, a few
 
 
@@ -55,8 +59,9 @@ def sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
     """Move local end point b out of the collider along the path from a, without tunnelling.
 
     If a starts clear of the offset surface ``phi = thickness``, the segment a -> b is sphere-traced
-    to its first contact h; the part of the motion past the tangent plane at h is removed. Then b is
-    projected to the offset surface along the local normal if it is still inside.
+    to its first contact h (to within ``TRACE_TOLERANCE`` of the thickness); the part of the motion past the
+    tangent plane at h is removed and b put on the offset surface. Then b is projected to the offset surface
+    along the local normal if it is still inside.
 
     Returns:
         ``(bx, by, bz, nx, ny, nz, touching)``: the corrected local point, the contact normal, and
@@ -74,7 +79,7 @@ def sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
         s = 0.0
         for _ in range(TRACE_ITERATIONS):
             gap = shape_sdf(kind, params, data, ax + s * sx, ay + s * sy, az + s * sz)[0] - thickness
-            if gap <= 1e-9 + 1e-6 * thickness:
+            if gap <= 1e-9 + TRACE_TOLERANCE * thickness:
                 touching = True
                 break
             s += TRACE_SAFETY * gap / length
@@ -90,6 +95,12 @@ def sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
                 bx -= past * nx
                 by -= past * ny
                 bz -= past * nz
+                # the trace stopped up to TRACE_TOLERANCE short of the surface: the step went into it, so end on it
+                phi_b, nx, ny, nz = shape_sdf(kind, params, data, bx, by, bz)
+                if phi_b < thickness * (1.0 + TRACE_TOLERANCE) + 1e-9:
+                    bx += (thickness - phi_b) * nx
+                    by += (thickness - phi_b) * ny
+                    bz += (thickness - phi_b) * nz
     bx, by, bz, nx, ny, nz, pushed = _push_out(kind, params, data, thickness, bx, by, bz)
     return bx, by, bz, nx, ny, nz, touching or pushed
 
