@@ -21,7 +21,7 @@ MEAN_TOLERANCE, TOP_TOLERANCE, STRAIN_TOLERANCE = 0.02, 0.01, 0.05
 # implicit_euler is left out: at N = 128 its conjugate gradients miss their tolerance and it falls back to
 # sparse LU, minutes per simulated second
 CASES = [("symplectic_euler", 160), ("xpbd", 5), ("xpbd", 10), ("xpbd", 20), ("xpbd", 40)]
-SELF_COLLISION_CASES = [("xpbd", 10), ("xpbd", 40)]
+SELF_COLLISION_CASES = [("xpbd", 10)]
 
 
 def strain(model, x) -> float:

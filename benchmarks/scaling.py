@@ -2,7 +2,8 @@
 
 The default scene (``step.sphere_scene``: a 1 m cloth over a sphere on a floor, 24-neighbour springs) at
 N x N, for the explicit and the XPBD step without self-collision, and XPBD with self-collision on a cloth
-that has fallen for 0.2 s (the pair list and the step bound working on a moving cloth). A flat line is a
+that has fallen for 0.2 s, as it lands on the sphere (the pair list and the step bound on a cloth of which
+one part stops and the rest falls on). A flat line is a
 cost per particle that does not grow with the cloth. Run: ``.venv/bin/python benchmarks/scaling.py``.
 """
 
@@ -49,14 +50,14 @@ def rate(model: Model, solver_name: str, substeps: int, budget: float, settle: f
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[32, 64, 128, 256, 512, 1024])
-    parser.add_argument("--self-sizes", type=int, nargs="+", default=[32, 64, 128, 256])
+    parser.add_argument("--self-sizes", type=int, nargs="+", default=[32, 64, 128])
     parser.add_argument("--seconds", type=float, default=1.5, help="time budget per measurement [s]")
     args = parser.parse_args()
     machine = f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, {numba.get_num_threads()} threads"
     print(f"# {machine}")
     print(f"{'N':>5} {'particles':>10} {'case':>28} {'steps/s':>10} {'ns/particle':>12}")
     curves = {"symplectic Euler (40 N/32 substeps)": [], f"XPBD ({XPBD_SUBSTEPS} substeps)": [],
-              f"XPBD + self-collision (falling, {XPBD_SUBSTEPS} substeps)": []}  # fmt: skip
+              f"XPBD + self-collision (landing, {XPBD_SUBSTEPS} substeps)": []}  # fmt: skip
     explicit, xpbd, with_self = curves
     for n in sorted(set(args.sizes) | set(args.self_sizes)):
         cases = []

@@ -16,7 +16,7 @@ TRACE_SAFETY = 0.9  # step this fraction of the distance bound: margin for sampl
 # the trace stops this fraction of the thickness short of the offset surface: a grazing step closes the gap by
 # a factor (1 - TRACE_SAFETY sin(angle)) per iteration, so an exact hit would cost every resting particle
 # TRACE_ITERATIONS distance evaluations; the push to the surface below makes up the difference
-TRACE_TOLERANCE = 0.01
+TRACE_TOLERANCE = 0.001
 PUSH_ITERATIONS = 3  # exact shapes need one push; sampled fields, whose gradient bends, a few
 
 
