@@ -10,7 +10,6 @@ throughput)`` next to the measured ns per spring. Run: ``.venv/bin/python benchm
 
 import argparse
 import sys
-import time
 from pathlib import Path
 
 import numba
@@ -21,7 +20,7 @@ sys.path.insert(0, str(Path(__file__).parent))
 from clothsim.sim.state import initial_state  # noqa: E402
 from clothsim.solvers import make_solver  # noqa: E402
 
-from step import sphere_scene, time_steps  # noqa: E402
+from step import best_of, sphere_scene, time_steps  # noqa: E402
 
 # One visit of one spring from particle p (a spring is visited twice, from p and from q):
 # streamed: the neighbour index (int32), rest length and stiffness (float64) = 20 bytes; x_q is gathered from
@@ -64,16 +63,6 @@ def root_throughput(x, out):
     for i in prange(x.shape[0]):
         r = np.sqrt(x[i])
         out[i] = 2.0 * (r - 1.0) / r
-
-
-def best_of(function, repeats: int = 5) -> float:
-    function()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        function()
-        times.append(time.perf_counter() - start)
-    return min(times)
 
 
 def bandwidth(elements: int) -> float:

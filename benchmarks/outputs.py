@@ -4,7 +4,6 @@ Run: ``.venv/bin/python benchmarks/outputs.py``. Each is timed after one warm-up
 """
 
 import tempfile
-import time
 from importlib import resources
 
 from clothsim.geometry.distance_field import build_distance_field
@@ -15,21 +14,13 @@ from clothsim.render.gl import Renderer
 from clothsim.render.pathtrace import render_pathtraced
 from clothsim.run import run_scene
 
-
-def best_of(task, repeats: int = 3) -> float:
-    task()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        task()
-        times.append(time.perf_counter() - start)
-    return min(times)
+from step import best_of
 
 
 def main() -> None:
     rock = resources.files("clothsim") / "scenes" / "meshes" / "boulder.obj"
     vertices, triangles = read_mesh(str(rock))
-    seconds = best_of(lambda: build_distance_field(vertices, triangles, resolution=64, band=0.002))
+    seconds = best_of(lambda: build_distance_field(vertices, triangles, resolution=64, band=0.002), 3)
     print(f"distance field, boulder ({len(triangles)} triangles, 64 nodes): {seconds * 1e3:.0f} ms")
     with tempfile.TemporaryDirectory() as out:
         run_scene(load_scene("sphere", ["output.formats=[]"]), out)

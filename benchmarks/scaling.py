@@ -11,7 +11,6 @@ import argparse
 import os
 import platform
 import sys
-import time
 from pathlib import Path
 
 import matplotlib
@@ -25,7 +24,7 @@ from clothsim.sim.model import Model  # noqa: E402
 from clothsim.sim.state import initial_state  # noqa: E402
 from clothsim.solvers import make_solver  # noqa: E402
 
-from step import sphere_scene  # noqa: E402
+from step import sphere_scene, time_steps  # noqa: E402
 
 OUT = Path(__file__).parent / "scaling.png"
 XPBD_SUBSTEPS = 10
@@ -35,16 +34,15 @@ def rate(model: Model, solver_name: str, substeps: int, budget: float, settle: f
     """Steps per second of ``solver_name`` on ``model`` at ``substeps`` per 1/60 s, after ``settle`` s of motion."""
     solver = make_solver(solver_name)
     dt = 1.0 / 60.0 / substeps
-    a, b = initial_state(model), initial_state(model)
+    states = [initial_state(model), initial_state(model)]
+
+    def step() -> None:
+        solver.step(model, states[0], states[1], dt)
+        states.reverse()
+
     for _ in range(max(1, round(settle / dt))):
-        solver.step(model, a, b, dt)
-        a, b = b, a
-    count, start = 0, time.perf_counter()
-    while (elapsed := time.perf_counter() - start) < budget or count < 3:
-        solver.step(model, a, b, dt)
-        a, b = b, a
-        count += 1
-    return count / elapsed
+        step()
+    return time_steps(step, budget)
 
 
 def main() -> None:

@@ -49,6 +49,17 @@ def numpy_step(model: Model, x, v, x_out, v_out, dt) -> None:
     x_out[:] = x + dt * v_out
 
 
+def best_of(task, repeats: int = 5) -> float:
+    """Return the shortest wall time [s] of ``repeats`` calls of ``task()`` after a warm-up call."""
+    task()
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        task()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
 def time_steps(step, budget: float) -> float:
     """Return steps per second of ``step()`` measured over about ``budget`` seconds."""
     step()  # compile or warm caches

@@ -28,30 +28,18 @@ A substep is ``CollisionPipeline.collide`` then ``SolverVBD.step``, swapping two
 eagerly (compiling kernels, sizing the contact state), then records both halves of the swap as CPU graphs.
 """
 
-import numpy as np
-import warp as wp
-
-wp.config.log_level = wp.LOG_WARNING  # no start-up banner or module-load lines on stdout
-import newton  # noqa: E402
-
-from scene import CONTACT_OFFSET, DAMPING, DENSITY, GRAVITY, SPHERE_CENTER, SPHERE_RADIUS, Scene  # noqa: E402
+# newton_common quiets Warp before Newton is imported
+from engines.newton_common import DEVICE, THREADS, Simulation, newton, versions, wp  # noqa: F401
+from scene import CONTACT_OFFSET, DENSITY, GRAVITY, SPHERE_CENTER, SPHERE_RADIUS, Scene
 
 METHOD = (
     "VBD (Newton SolverVBD, 10 iterations): implicit Euler on the triangle mesh, Neo-Hookean membrane mu 176, "
     "lambda 194 N/m, dihedral bending 0.1, penalty contact 1e3 N/m at 0.002 m, frictionless, drag -c m v, float32"
 )
 SAME_MATH = False
-THREADS = "1"  # Warp's CPU device runs each launch as a serial loop on the calling thread
 ITERATIONS = 10
-DEVICE = "cpu"
 MEMBRANE_MU, MEMBRANE_LAMBDA, BENDING = 176.0, 194.0, 0.1
 CONTACT_KE, CONTACT_KD = 1.0e3, 10.0
-
-
-@wp.kernel
-def _air_drag(v: wp.array(dtype=wp.vec3), mass: wp.array(dtype=float), c: float, f: wp.array(dtype=wp.vec3)):
-    i = wp.tid()
-    f[i] = -c * mass[i] * v[i]  # overwrites the whole force buffer, so no clear_forces() is needed
 
 
 def substeps(n: int) -> int:
@@ -86,49 +74,6 @@ def _model(scene: Scene) -> newton.Model:
     return model
 
 
-class Simulation:
-    def __init__(self, scene: Scene, dt: float) -> None:
-        self.model = _model(scene)
-        self.solver = newton.solvers.SolverVBD(self.model, iterations=ITERATIONS)
-        self.pipeline = newton.CollisionPipeline(self.model)
-        self.contacts = self.pipeline.contacts()
-        self.state, self.next = self.model.state(), self.model.state()
-        self.control = self.model.control()
-        self.dt = dt
-        self.graphs = None
-
-    def _substep(self, state: newton.State, next_state: newton.State) -> None:
-        wp.launch(
-            _air_drag,
-            self.model.particle_count,
-            [state.particle_qd, self.model.particle_mass, DAMPING, state.particle_f],
-            device=DEVICE,
-        )
-        self.pipeline.collide(state, self.contacts)
-        self.solver.step(state, next_state, self.control, self.contacts, self.dt)
-
-    def step(self) -> None:
-        if self.graphs is None:  # first step: run eagerly, then record (state -> next) and (next -> state)
-            self._substep(self.state, self.next)
-            self.state, self.next = self.next, self.state
-            self.graphs = []
-            for state, next_state in ((self.state, self.next), (self.next, self.state)):
-                with wp.ScopedCapture(DEVICE) as capture:  # on the CPU, capture records without running
-                    self._substep(state, next_state)
-                self.graphs.append(capture.graph)
-            return
-        wp.capture_launch(self.graphs[0])
-        self.graphs.reverse()
-        self.state, self.next = self.next, self.state
-
-    def positions(self) -> np.ndarray:
-        wp.synchronize_device(DEVICE)
-        return self.state.particle_q.numpy().astype(np.float64)
-
-
 def make(scene: Scene, dt: float) -> Simulation:
-    return Simulation(scene, dt)
-
-
-def versions() -> dict:
-    return {"newton": newton.__version__, "warp-lang": wp.__version__, "numpy": np.__version__}
+    model = _model(scene)
+    return Simulation(model, newton.solvers.SolverVBD(model, iterations=ITERATIONS), dt)

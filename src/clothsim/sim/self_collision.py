@@ -92,7 +92,6 @@ class SelfCollisionWorkspace:
         self.near = np.zeros(4 * triangle_count, dtype=np.int64)
         self.listed, self.lists = False, 0
         self.x_before = np.zeros((particle_count, 3))
-        self.v_before = np.zeros((particle_count, 3))
         self.clamped = np.zeros(particle_count, dtype=np.bool_)
         self.move, self.drift_move = np.zeros(3), np.zeros(3)
         self.drift = np.zeros(particle_count)
@@ -121,7 +120,6 @@ def resolve_self_collisions(
     poses at the step's end (``State.collider_pose``), needed when the model has colliders.
     """
     work.x_before[:] = x_out
-    work.v_before[:] = v_out
     _common_move(x_in, x_out, model.inv_mass, work.move)
     clamped = _bounded_pass(model, x_in, x_out, v_out, dt, work, dynamic)
     # a clamp pulls a particle towards x_in + u, which for a particle held by a collider may lie inside it:
@@ -129,8 +127,9 @@ def resolve_self_collisions(
     if clamped and work.move.any() and model.collider_kind.shape[0]:
         if _sank(x_out, work.x_before, work.clamped, model.collider_kind, model.collider_params, model.collider_data,
                  collider_pose, model.collider_thickness):  # fmt: skip
+            if dynamic:  # undo the pass's velocity change, dx / dt
+                v_out -= (x_out - work.x_before) / dt
             x_out[:] = work.x_before
-            v_out[:] = work.v_before
             work.move[:] = 0.0
             _bounded_pass(model, x_in, x_out, v_out, dt, work, dynamic)
 
