@@ -92,6 +92,26 @@ def shape_sdf(kind, params, data, x, y, z):
     return field_sdf(params, data, x, y, z)
 
 
+@njit(cache=True, inline="always")
+def shape_distance(kind, params, data, x, y, z):
+    """Return phi of shape ``kind`` at local point (x, y, z) [m], without the normal.
+
+    The plane and the sphere are inlined; the other shapes go through ``shape_sdf`` compiled on its own, so that
+    a kernel's per-particle loop, which asks this of every collider, stays small (the explicit step's contact
+    took 1.9x as long with every shape inlined).
+    """
+    if kind == KIND_PLANE:
+        return z
+    if kind == KIND_SPHERE:
+        return np.sqrt(x * x + y * y + z * z) - params[0]
+    return _shape_phi(kind, params, data, x, y, z)
+
+
+@njit(cache=True)
+def _shape_phi(kind, params, data, x, y, z):
+    return shape_sdf(kind, params, data, x, y, z)[0]
+
+
 @njit(cache=True)
 def field_sdf(params, data, x, y, z):
     """Trilinear interpolation of a sampled distance field, with its analytic gradient as normal.

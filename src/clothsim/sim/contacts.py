@@ -9,7 +9,7 @@ import numpy as np
 from numba import njit
 
 from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
-from clothsim.geometry.sdf import shape_sdf
+from clothsim.geometry.sdf import shape_distance, shape_sdf
 
 TRACE_ITERATIONS = 48
 TRACE_SAFETY = 0.9  # step this fraction of the distance bound: margin for sampled fields
@@ -55,6 +55,15 @@ def project_out(px, py, pz, kind, params, data, pose, thickness):
 
 
 @njit(cache=True, inline="always")
+def clears(kind, params, data, thickness, bx, by, bz, step_squared):
+    """Return whether a step of squared length ``step_squared`` [m^2] ending at local b cannot reach the offset
+    surface: phi is 1-Lipschitz, so if b clears it by more than the step (with the trace's margin), so does the
+    whole step."""
+    clearance = (shape_distance(kind, params, data, bx, by, bz) - thickness) * TRACE_SAFETY
+    return clearance >= 0.0 and clearance * clearance >= step_squared
+
+
+@njit(cache=True, inline="always")
 def sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
     """Move local end point b out of the collider along the path from a, without tunnelling.
 
@@ -64,15 +73,13 @@ def sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
     along the local normal if it is still inside.
 
     Returns:
-        ``(bx, by, bz, nx, ny, nz, touching)``: the corrected local point, the contact normal, and
-        whether the point is in contact.
+        ``(bx, by, bz, nx, ny, nz, touching)``: the corrected local point, the contact normal (only
+        meaningful when touching), and whether the point is in contact.
     """
     sx, sy, sz = bx - ax, by - ay, bz - az
+    if clears(kind, params, data, thickness, bx, by, bz, sx * sx + sy * sy + sz * sz):
+        return bx, by, bz, 0.0, 0.0, 1.0, False
     length = np.sqrt(sx * sx + sy * sy + sz * sz)
-    # phi is 1-Lipschitz: if b clears the offset surface by more than the step, so does the whole step
-    phi_b, nx, ny, nz = shape_sdf(kind, params, data, bx, by, bz)
-    if phi_b >= thickness + length / TRACE_SAFETY:
-        return bx, by, bz, nx, ny, nz, False
     phi_a, _, _, _ = shape_sdf(kind, params, data, ax, ay, az)
     touching = False
     if phi_a >= thickness and length > phi_a - thickness:
@@ -121,8 +128,12 @@ def resolve_contact(
         ``(px, py, pz, vx, vy, vz)``: position [m] and velocity [m/s] after contact.
     """
     for c in range(kind.shape[0]):
-        ax, ay, az = to_local(pose_in[c], x0, y0, z0)
         bx, by, bz = to_local(pose_out[c], px, py, pz)
+        # most particles are far from most colliders: settle that before the start point is transformed
+        sx, sy, sz = px - x0, py - y0, pz - z0
+        if clears(kind[c], params[c], data, thickness[c], bx, by, bz, sx * sx + sy * sy + sz * sz):
+            continue
+        ax, ay, az = to_local(pose_in[c], x0, y0, z0)
         bx, by, bz, nx, ny, nz, touching = sweep(kind[c], params[c], data, thickness[c], ax, ay, az, bx, by, bz)
         if not touching:
             continue

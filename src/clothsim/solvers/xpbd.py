@@ -4,7 +4,7 @@ from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
-from numba import njit, prange
+from numba import njit, prange, uintp
 
 from clothsim.sim.bending import bend_vector
 from clothsim.sim.collision import CollisionPass
@@ -143,7 +143,8 @@ def xpbd_step(
         last = iteration == iterations - 1
         for colour in range(spring_offsets.shape[0] - 1):
             for s in prange(spring_offsets[colour], spring_offsets[colour + 1]):
-                r = _project_spring(x_out, inv_mass, springs[s, 0], springs[s, 1], rest_length[s],
+                # unsigned indices: numba then skips the negative-index wraparound on every access
+                r = _project_spring(x_out, inv_mass, uintp(springs[s, 0]), uintp(springs[s, 1]), rest_length[s],
                                     dt2 * stiffness[s], spring_lambda, s)  # fmt: skip
                 if last:
                     residual[s] = r
