@@ -85,7 +85,11 @@ def main() -> None:
     args = parser.parse_args()
     ensure_environment()
     labels = dict(ENGINES)
-    engines = [name for name, _ in ENGINES if name in args.engines]
+    unknown = sorted(set(args.engines) - set(labels))
+    if unknown:
+        parser.error(f"unknown engine {', '.join(unknown)}; the engines: {', '.join(labels)}")
+    # the NumPy reference always runs: every engine's motion is checked against it
+    engines = [name for name, _ in ENGINES if name in args.engines or name == "numpy_reference"]
     checks, timings = {}, {}
     with tempfile.TemporaryDirectory() as scratch:
         scratch = Path(scratch)

@@ -80,23 +80,24 @@ def sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
     if clears(kind, params, data, thickness, bx, by, bz, sx * sx + sy * sy + sz * sz):
         return bx, by, bz, 0.0, 0.0, 1.0, False
     length = np.sqrt(sx * sx + sy * sy + sz * sz)
-    phi_a, _, _, _ = shape_sdf(kind, params, data, ax, ay, az)
+    phi_a, nx, ny, nz = shape_sdf(kind, params, data, ax, ay, az)
     touching = False
     if phi_a >= thickness and length > phi_a - thickness:
-        s = 0.0
+        # (nx, ny, nz) is the normal where the trace stands, the contact normal where it stops
+        s, gap = 0.0, phi_a - thickness
         for _ in range(TRACE_ITERATIONS):
-            gap = shape_sdf(kind, params, data, ax + s * sx, ay + s * sy, az + s * sz)[0] - thickness
             if gap <= 1e-9 + TRACE_TOLERANCE * thickness:
                 touching = True
                 break
             s += TRACE_SAFETY * gap / length
             if s >= 1.0:
                 break
+            gap, nx, ny, nz = shape_sdf(kind, params, data, ax + s * sx, ay + s * sy, az + s * sz)
+            gap -= thickness
         else:
             touching = True  # not resolved: treat as contact where the trace stopped
         if touching and s < 1.0:
             hx, hy, hz = ax + s * sx, ay + s * sy, az + s * sz
-            _, nx, ny, nz = shape_sdf(kind, params, data, hx, hy, hz)
             past = (bx - hx) * nx + (by - hy) * ny + (bz - hz) * nz
             if past < 0.0:
                 bx -= past * nx
