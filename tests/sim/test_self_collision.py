@@ -32,10 +32,10 @@ def two_sheets(gap: float, *, n: int = 10, size: float = 0.4, shift=(0.013, 0.00
     return TriangleMesh(x=x, triangles=triangles, uv=np.concatenate([lower.uv, upper.uv]))
 
 
-def sheet_model(mesh, *, self_collision=True, friction=0.3, gravity=(0.0, 0.0, 0.0), **args):
+def sheet_model(mesh, *, self_collision=True, friction=0.3, gravity=(0.0, 0.0, 0.0), thickness=THICKNESS, **args):
     mass = COTTON.density * lumped_vertex_area(mesh.x, mesh.triangles)
     return build_model(mesh, NO_SPRINGS, stiffness=0.0, mass=mass, gravity=gravity, material=COTTON, continuum=True,
-                       self_collision=self_collision, thickness=THICKNESS, self_friction=friction, **args)  # fmt: skip
+                       self_collision=self_collision, thickness=thickness, self_friction=friction, **args)  # fmt: skip
 
 
 def path_intersections(x0, x1, triangles, samples=16):
@@ -88,6 +88,25 @@ def test_the_step_bound_forbids_intersections_along_the_whole_step(common):
         raw_crossings += path_intersections(x_in, x_out, model.triangles, samples=8) > 0
         v = np.zeros_like(x_in)
         resolve_self_collisions(model, x_in, x_out, v, 1e-3, work, dynamic=True)
+        assert path_intersections(x_in, x_out, model.triangles, samples=32) == 0
+    assert raw_crossings >= 15  # the moves alone would have crossed
+
+
+def test_a_sheet_cannot_fold_through_its_own_neighbours():
+    """One sheet at the thickness limit, 0.45 of an edge (pairs joined by an edge are of one layer, never
+    repelled), random moves of half an edge: after the pass no two of its triangles cross along the step."""
+    rng = np.random.default_rng(11)
+    mesh = build_grid((12, 12), (0.04, 0.04), center=(0.0, 0.0, 0.5))
+    edge = 0.04 / 11
+    model = sheet_model(mesh, thickness=0.45 * edge)
+    work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
+    raw_crossings = 0
+    for _ in range(20):
+        x_in = np.array(mesh.x) + rng.normal(scale=0.05 * edge, size=mesh.x.shape)
+        assert count_self_intersections(x_in, model.triangles) == 0
+        x_out = x_in + rng.normal(scale=0.5 * edge, size=x_in.shape)
+        raw_crossings += path_intersections(x_in, x_out, model.triangles, samples=8) > 0
+        resolve_self_collisions(model, x_in, x_out, np.zeros_like(x_in), 1e-3, work, dynamic=True)
         assert path_intersections(x_in, x_out, model.triangles, samples=32) == 0
     assert raw_crossings >= 15  # the moves alone would have crossed
 

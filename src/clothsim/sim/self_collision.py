@@ -19,8 +19,10 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
    triangles, so each pair is found once. The list is kept while no feature has drifted so far
    (relative to the cloth's mean drift) from where it was made that a pair outside it could come
    within reach: ``drift + reach / SAFE_FRACTION <= margin`` for every vertex, edge and triangle.
-3. Step bound: each listed pair's distance d at ``x_in`` bounds each of its vertices' displacement
-   relative to u over the step to ``SAFE_FRACTION * d`` (and to its reach). A point of a feature is a
+3. Step bound: each listed pair whose distance d at ``x_in`` its vertices' reaches could close (or that
+   could end within ``REPULSION_SPAN`` thicknesses, step 4) bounds each of its vertices' displacement
+   relative to u over the step to ``SAFE_FRACTION * d`` (and to its reach); the others cannot close their
+   distance, however their vertices move within their reaches. A point of a feature is a
    fixed convex combination of its vertices and the gap between two points is ``sum_k c_k x_k`` with
    ``sum_k c_k = 0`` and ``sum_k |c_k| = 2`` (step 4), so u cancels and two features d apart approach
    by at most ``2 SAFE_FRACTION d < d`` during the (linear) step: no vertex passes through a triangle
@@ -41,8 +43,9 @@ Next to another layer a vertex moves at most ``SAFE_FRACTION * thickness`` per s
 should stay below half the mean edge length, or a layer's own neighbours act as other layers.
 """
 
+import numba
 import numpy as np
-from numba import njit, prange
+from numba import get_thread_id, njit, prange
 
 from clothsim.geometry.motion import to_local
 from clothsim.geometry.proximity import point_triangle_closest, segment_segment_closest
@@ -55,6 +58,7 @@ REPULSION_REACH = 0.1  # how far the repulsion may move a resting particle in on
 LIST_MARGIN = 2.0  # the pair list looks this many times the step's reach ahead, so it lasts several steps
 REPULSION_SPAN = 1.5  # pairs closer than this many thicknesses at a step's end are swept by the repulsion
 REST_SEPARATION = 2.0  # joined pairs closer than this many thicknesses at rest are one layer: not repelled
+CHUNK_PAIRS = 2048  # pairs per chunk of the list: a chunk far from mattering is settled by its vertices alone
 PAIR_VERTEX_TRIANGLE = 0
 PAIR_EDGE_EDGE = 1
 
@@ -83,13 +87,21 @@ class SelfCollisionWorkspace:
         self.distance = np.zeros(4 * triangle_count)
         self.active = np.zeros(4 * triangle_count, dtype=np.int64)
         self.bound = np.zeros(particle_count)
+        self.partial_bound = np.zeros((numba.config.NUMBA_NUM_THREADS, particle_count))  # a row per thread
         self.reach = np.zeros(particle_count)
         self.list_reach = np.zeros(particle_count)
         self.margin = np.zeros(particle_count)
         self.x_listed = np.zeros((particle_count, 3))
-        self.rest_distance = np.zeros(4 * triangle_count)
+        self.one_layer = np.zeros(4 * triangle_count, dtype=np.bool_)
         self.list_distance = np.zeros(4 * triangle_count)
         self.near = np.zeros(4 * triangle_count, dtype=np.int64)
+        self.flag = np.zeros(4 * triangle_count, dtype=np.uint8)
+        # the list in chunks of CHUNK_PAIRS: each chunk's distinct vertices (CSR) and its smallest slack
+        self.chunk_start = np.zeros(2, dtype=np.int64)
+        self.chunk_slack = np.zeros(1)
+        self.chunk_vertex_offset = np.zeros(2, dtype=np.int64)
+        self.chunk_vertex = np.zeros(0, dtype=np.int32)
+        self.stamp = np.zeros((numba.config.NUMBA_NUM_THREADS, particle_count), dtype=np.int64)  # a row per thread
         self.listed, self.lists = False, 0
         self.x_before = np.zeros((particle_count, 3))
         self.clamped = np.zeros(particle_count, dtype=np.bool_)
@@ -105,9 +117,10 @@ class SelfCollisionWorkspace:
             size = int(1.5 * pair_count) + 1
             self.pairs = np.zeros((size, 3), dtype=np.int32)
             self.distance = np.zeros(size)
-            self.rest_distance = np.zeros(size)
+            self.one_layer = np.zeros(size, dtype=np.bool_)
             self.list_distance = np.zeros(size)
             self.near = np.zeros(size, dtype=np.int64)
+            self.flag = np.zeros(size, dtype=np.uint8)
             self.active = np.zeros(size, dtype=np.int64)
 
 
@@ -145,12 +158,15 @@ def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorks
         _list_margins(work.reach, SAFE_FRACTION, LIST_MARGIN, model.thickness, work.margin, work.list_reach)
         _list_pairs(model, x_in, work)
     pairs = work.pairs[: work.pairs_found]
-    near = _near_pairs(pairs, model.triangles, model.edges, x_in, work.list_distance, work.drift, work.reach,
-                       SAFE_FRACTION, REPULSION_SPAN * model.thickness, work.distance, work.near)  # fmt: skip
+    chunks = -(-work.pairs_found // CHUNK_PAIRS)
+    near = _near_pairs(pairs, model.triangles, model.edges, x_in, work.list_distance, work.one_layer, work.drift,
+                       work.reach, REPULSION_SPAN * model.thickness, work.chunk_vertex_offset, work.chunk_vertex,
+                       work.chunk_slack[:chunks], work.distance, work.flag, work.chunk_start, work.near)  # fmt: skip
     work.bound[:] = work.reach
-    _vertex_bounds(pairs, work.near[:near], model.triangles, model.edges, work.distance, SAFE_FRACTION, work.bound)
+    _vertex_bounds(pairs, work.near[:near], model.triangles, model.edges, work.distance, SAFE_FRACTION, work.bound,
+                   work.partial_bound)  # fmt: skip
     work.contacts = _repel(pairs, work.near[:near], model.triangles, model.edges, x_in, x_out, model.inv_mass,
-                           model.thickness, model.self_friction, work.rest_distance, work.active)  # fmt: skip
+                           model.thickness, model.self_friction, work.one_layer, work.active)  # fmt: skip
     return _apply_bound(x_in, x_out, v_out, work.x_before, move, work.bound, dt if dynamic else 0.0, work.clamped)
 
 
@@ -188,14 +204,61 @@ def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
     total = int(work.count.sum())
     work.reserve(total)
     _compact(work.found, work.count, work.pair_offset, work.pairs)
-    _pair_distances(work.pairs[:total], model.triangles, model.edges, model.x_rest, work.rest_distance)
     _pair_distances(work.pairs[:total], model.triangles, model.edges, x_in, work.list_distance)
     work.drift[:] = 0.0
     _mark_one_layer(work.pairs[:total], model.triangles, model.edges, model.edge_neighbour_offset,
-                    model.edge_neighbour, REST_SEPARATION * model.thickness, work.rest_distance)  # fmt: skip
+                    model.edge_neighbour, model.x_rest, REST_SEPARATION * model.thickness, work.one_layer)  # fmt: skip
+    _chunk_the_list(work, model, total)
     work.pairs_found, work.listed = total, True
     work.x_listed[:] = x_in
     work.lists += 1
+
+
+def _chunk_the_list(work: SelfCollisionWorkspace, model, total: int) -> None:
+    """Split the list into chunks of CHUNK_PAIRS pairs and record each one's vertices and smallest slack."""
+    chunks = -(-total // CHUNK_PAIRS)
+    if len(work.chunk_slack) < chunks:
+        work.chunk_start = np.zeros(chunks + 1, dtype=np.int64)
+        work.chunk_slack = np.zeros(chunks)
+        work.chunk_vertex_offset = np.zeros(chunks + 1, dtype=np.int64)
+    pairs, span = work.pairs[:total], REPULSION_SPAN * model.thickness
+    offset, slack = work.chunk_vertex_offset[: chunks + 1], work.chunk_slack[:chunks]
+    _chunk_vertices(pairs, model.triangles, model.edges, work.list_distance, work.one_layer, span, work.stamp,
+                    offset, slack, work.chunk_vertex, False)  # fmt: skip
+    if offset[chunks] > len(work.chunk_vertex):
+        work.chunk_vertex = np.zeros(int(1.5 * offset[chunks]), dtype=np.int32)
+    _chunk_vertices(pairs, model.triangles, model.edges, work.list_distance, work.one_layer, span, work.stamp,
+                    offset, slack, work.chunk_vertex, True)  # fmt: skip
+
+
+@njit(cache=True, parallel=True)
+def _chunk_vertices(pairs, triangles, edges, list_distance, one_layer, span, stamp, offset, slack, vertex, fill):
+    """Per chunk of CHUNK_PAIRS pairs: count its distinct vertices into ``offset`` (``fill`` False, which then
+    holds the running sums), or write them into ``vertex`` from there (``fill`` True); and its slack, the
+    least distance [m] a pair of it must close before it matters (``_near_pairs``): the listed distance, less
+    ``span`` unless the pair is of one layer. ``stamp`` (threads x particles) is scratch."""
+    chunks = offset.shape[0] - 1
+    stamp[:] = -1
+    if not fill:
+        offset[0] = 0
+    for chunk in prange(chunks):
+        row = get_thread_id()
+        at = offset[chunk] if fill else 0
+        least = np.inf
+        for k in range(chunk * CHUNK_PAIRS, min(pairs.shape[0], (chunk + 1) * CHUNK_PAIRS)):
+            least = min(least, list_distance[k] - (0.0 if one_layer[k] else span))
+            for i in _pair_vertices(pairs[k], triangles, edges):
+                if stamp[row, i] != chunk:
+                    stamp[row, i] = chunk
+                    if fill:
+                        vertex[at] = i
+                    at += 1
+        slack[chunk] = least
+        if not fill:
+            offset[chunk + 1] = at
+    if not fill:
+        for chunk in range(chunks):
+            offset[chunk + 1] += offset[chunk]
 
 
 @njit(cache=True, inline="always")
@@ -208,14 +271,15 @@ def _joined(offset, neighbour, p, q):
 
 
 @njit(cache=True, parallel=True)
-def _mark_one_layer(pairs, triangles, edges, offset, neighbour, separation, rest_distance):
-    """Set rest_distance to -1 for pairs of one layer: closer than ``separation`` [m] at rest and joined by an edge.
+def _mark_one_layer(pairs, triangles, edges, offset, neighbour, x_rest, separation, one_layer):
+    """one_layer[k] = whether pair k is of one layer: joined by an edge and closer than ``separation`` [m] at rest.
 
     Such pairs are neighbours in the cloth (two sheets close at rest are not), whose in-plane
     compression the repulsion must not resist.
     """
     for k in prange(pairs.shape[0]):
-        if rest_distance[k] >= separation:
+        one_layer[k] = False
+        if _stencil(pairs[k], triangles, edges, x_rest)[8] >= separation * separation:
             continue
         if pairs[k, 0] == PAIR_VERTEX_TRIANGLE:
             first = (pairs[k, 1], pairs[k, 1])
@@ -227,8 +291,7 @@ def _mark_one_layer(pairs, triangles, edges, offset, neighbour, separation, rest
         for p in first:
             for q in second:
                 joined |= _joined(offset, neighbour, p, q)
-        if joined:
-            rest_distance[k] = -1.0
+        one_layer[k] = joined
 
 
 @njit(cache=True, parallel=True)
@@ -501,25 +564,49 @@ def _pair_vertices(pair, triangles, edges):
     return edges[e, 0], edges[e, 1], edges[f, 0], edges[f, 1], edges[f, 1]
 
 
-@njit(cache=True)
-def _near_pairs(pairs, triangles, edges, x, list_distance, drift, reach, fraction, span, distance, near):
-    """Write the indices of the pairs that may bound a vertex or be repelled this step into ``near``, their
-    distances at x [m] into ``distance``; return how many.
+@njit(cache=True, parallel=True)
+def _near_pairs(pairs, triangles, edges, x, list_distance, one_layer, drift, reach, span, chunk_vertex_offset,
+                chunk_vertex, chunk_slack, distance, flag, chunk_start, near):  # fmt: skip
+    """Write the indices of the pairs that may bound a vertex or be repelled this step into ``near`` (in list
+    order), their distances at x [m] into ``distance``; return how many. ``flag`` and ``chunk_start`` are scratch.
 
-    A pair cannot do either while it is farther than ``span + (reach_A + reach_B) / fraction``; its distance
-    is at least the listed distance less ``drift_A + drift_B``, which settles most pairs without geometry.
+    Its features move at most their reach, so a pair at distance d can close it (and must bound its vertices)
+    only while ``d < reach_A + reach_B``, and end closer than ``span`` (to be repelled) only while
+    ``d < span + reach_A + reach_B``, which pairs of one layer (``one_layer``) never are. d is at least
+    the listed distance less ``drift_A + drift_B``, which settles most pairs without geometry, and a whole
+    chunk of the list (``_chunk_vertices``) at once when its slack is at least twice its vertices' largest drift
+    plus their largest reach: a resting or slowly moving sheet's own pairs, however fine the mesh, are not even visited.
     """
-    count = 0
-    for k in range(pairs.shape[0]):
-        a0, a1, b0, b1, b2 = _pair_vertices(pairs[k], triangles, edges)
-        lower = list_distance[k] - max(drift[a0], drift[a1]) - max(drift[b0], drift[b1], drift[b2])
-        need = span + (max(reach[a0], reach[a1]) + max(reach[b0], reach[b1], reach[b2])) / fraction
-        if lower >= need:
-            continue
-        near[count] = k
-        count += 1
-    _near_distances(pairs, near[:count], triangles, edges, x, distance)
-    return count
+    chunks = chunk_slack.shape[0]
+    # flag each chunk's pairs and count them, then write each chunk's indices from its running start
+    chunk_start[0] = 0
+    for chunk in prange(chunks):
+        largest_drift = largest_reach = 0.0
+        for entry in range(chunk_vertex_offset[chunk], chunk_vertex_offset[chunk + 1]):
+            largest_drift = max(largest_drift, drift[chunk_vertex[entry]])
+            largest_reach = max(largest_reach, reach[chunk_vertex[entry]])
+        found = 0
+        if chunk_slack[chunk] < 2.0 * (largest_drift + largest_reach):
+            for k in range(chunk * CHUNK_PAIRS, min(pairs.shape[0], (chunk + 1) * CHUNK_PAIRS)):
+                a0, a1, b0, b1, b2 = _pair_vertices(pairs[k], triangles, edges)
+                lower = list_distance[k] - max(drift[a0], drift[a1]) - max(drift[b0], drift[b1], drift[b2])
+                closing = max(reach[a0], reach[a1]) + max(reach[b0], reach[b1], reach[b2])
+                flag[k] = lower < closing + (0.0 if one_layer[k] else span)
+                found += flag[k]
+        chunk_start[chunk + 1] = found
+    for chunk in range(chunks):
+        chunk_start[chunk + 1] += chunk_start[chunk]
+    for chunk in prange(chunks):
+        at = chunk_start[chunk]
+        if chunk_start[chunk + 1] == at:
+            continue  # nothing flagged (or not visited)
+        for k in range(chunk * CHUNK_PAIRS, min(pairs.shape[0], (chunk + 1) * CHUNK_PAIRS)):
+            if flag[k]:
+                near[at] = k
+                at += 1
+    total = chunk_start[chunks]
+    _near_distances(pairs, near[:total], triangles, edges, x, distance)
+    return total
 
 
 @njit(cache=True, parallel=True)
@@ -529,27 +616,38 @@ def _near_distances(pairs, near, triangles, edges, x, distance):
         distance[k] = np.sqrt(_stencil(pairs[k], triangles, edges, x)[8])
 
 
-@njit(cache=True)
-def _vertex_bounds(pairs, near, triangles, edges, distance, fraction, bound):
-    """bound[i] = min(bound[i], fraction * the distance [m] of each near pair involving vertex i)."""
-    for k in near:
+@njit(cache=True, parallel=True)
+def _vertex_bounds(pairs, near, triangles, edges, distance, fraction, bound, partial):
+    """bound[i] = min(bound[i], fraction * the distance [m] of each near pair involving vertex i).
+
+    Each thread takes the minimum into its own row of ``partial`` (threads x particles, scratch), then the rows
+    are merged: a scatter without atomics.
+    """
+    for row in prange(partial.shape[0]):
+        partial[row, :] = bound
+    for a in prange(near.shape[0]):
+        k = near[a]
+        row = get_thread_id()
         d = fraction * distance[k]
         for i in _pair_vertices(pairs[k], triangles, edges):
-            bound[i] = min(bound[i], d)
+            partial[row, i] = min(partial[row, i], d)
+    for i in prange(bound.shape[0]):
+        for row in range(partial.shape[0]):
+            bound[i] = min(bound[i], partial[row, i])
 
 
 @njit(cache=True)
-def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction, rest_distance, active):
+def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction, one_layer, active):
     """Push near pairs closer than ``thickness`` apart, with friction (module docstring); return how many were.
 
-    Pairs of one layer (``rest_distance`` -1, ``_mark_one_layer``) are skipped.
+    Pairs of one layer (``one_layer``, ``_mark_one_layer``) are skipped.
     """
     # the pairs near enough to matter; later sweeps visit only those
     count = 0
     contacts = 0
     span2 = (REPULSION_SPAN * thickness) ** 2
     for k in near:
-        if rest_distance[k] < 0.0:
+        if one_layer[k]:
             continue
         d2 = _stencil(pairs[k], triangles, edges, x)[8]
         if d2 < span2:
