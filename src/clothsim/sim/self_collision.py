@@ -14,11 +14,11 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
    ``thickness + margin_A + margin_B`` at ``x_in``, from the triangles' bounding boxes grown by
    ``thickness / 2 + margin`` in a spatial hash (Teschner et al. 2003, "Optimized spatial hashing for
    collision detection of deformable objects"); a feature's margin is the largest of its vertices',
-   ``LIST_MARGIN * reach / SAFE_FRACTION + thickness`` when the list is made, so a resting part of the
+   ``LIST_MARGIN * reach + thickness`` when the list is made, so a resting part of the
    cloth lists few pairs however fast another part moves. Each vertex and edge is owned by one of its
    triangles, so each pair is found once. The list is kept while no feature has drifted so far
    (relative to the cloth's mean drift) from where it was made that a pair outside it could come
-   within reach: ``drift + reach / SAFE_FRACTION <= margin`` for every vertex, edge and triangle.
+   within reach: ``drift + reach <= margin`` for every vertex, edge and triangle.
 3. Step bound: each listed pair whose distance d at ``x_in`` its vertices' reaches could close (or that
    could end within ``REPULSION_SPAN`` thicknesses, step 4) bounds each of its vertices' displacement
    relative to u over the step to ``SAFE_FRACTION * d`` (and to its reach); the others cannot close their
@@ -55,7 +55,7 @@ SAFE_FRACTION = 0.4  # < 1/2: the share of a pair's distance each of its vertice
 SEARCH_CAP = 2.0  # the speed cap: at most SAFE_FRACTION * SEARCH_CAP mean rest edge lengths per step
 SELF_ITERATIONS = 4  # Gauss-Seidel sweeps of the repulsion
 REPULSION_REACH = 0.1  # how far the repulsion may move a resting particle in one step, in thicknesses
-LIST_MARGIN = 2.0  # the pair list looks this many times the step's reach ahead, so it lasts several steps
+LIST_MARGIN = 2.5  # the pair list looks this many times the step's reach ahead, so it lasts several steps
 REPULSION_SPAN = 1.5  # pairs closer than this many thicknesses at a step's end are swept by the repulsion
 REST_SEPARATION = 2.0  # joined pairs closer than this many thicknesses at rest are one layer: not repelled
 CHUNK_PAIRS = 2048  # pairs per chunk of the list: a chunk far from mattering is settled by its vertices alone
@@ -89,7 +89,6 @@ class SelfCollisionWorkspace:
         self.bound = np.zeros(particle_count)
         self.partial_bound = np.zeros((numba.config.NUMBA_NUM_THREADS, particle_count))  # a row per thread
         self.reach = np.zeros(particle_count)
-        self.list_reach = np.zeros(particle_count)
         self.margin = np.zeros(particle_count)
         self.x_listed = np.zeros((particle_count, 3))
         self.one_layer = np.zeros(4 * triangle_count, dtype=np.bool_)
@@ -154,8 +153,8 @@ def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorks
                                 SAFE_FRACTION * SEARCH_CAP * model.mean_edge_length, work.reach)  # fmt: skip
     # the pair list stays valid while no pair outside it can have come within reach
     if not work.listed or _list_expired(model.triangles, model.edges, x_in, work.x_listed, model.inv_mass, work.reach,
-                                        work.margin, SAFE_FRACTION, work.drift_move, work.drift):  # fmt: skip
-        _list_margins(work.reach, SAFE_FRACTION, LIST_MARGIN, model.thickness, work.margin, work.list_reach)
+                                        work.margin, work.drift_move, work.drift):  # fmt: skip
+        _list_margins(work.reach, LIST_MARGIN, model.thickness, work.margin)
         _list_pairs(model, x_in, work)
     pairs = work.pairs[: work.pairs_found]
     chunks = -(-work.pairs_found // CHUNK_PAIRS)
@@ -188,15 +187,15 @@ def _sank(x, x_before, clamped, kind, params, data, pose, thickness):
 
 
 def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
-    """Find every feature pair whose grown boxes (``work.list_reach``) overlap at ``x_in``, and their rest distances."""
-    cell = _triangle_boxes(x_in, model.triangles, work.list_reach, SAFE_FRACTION, model.thickness, work.lo, work.hi,
+    """Find every feature pair whose grown boxes (``work.margin``) overlap at ``x_in``, and which are of one layer."""
+    cell = _triangle_boxes(x_in, model.triangles, work.margin, model.thickness, work.lo, work.hi,
                            work.sides)  # fmt: skip
     _bin_triangles(work.lo, work.hi, work.lo.min(axis=0), cell, work.table_size, work.triangle_cell,
                    work.bucket_offset, work.bucket_entry)  # fmt: skip
     while True:
         largest = _find_pairs(model.triangles, model.triangle_edges, model.edges, model.vertex_owner, model.edge_owner,
                               x_in, work.lo, work.hi, work.triangle_cell, work.table_size, work.bucket_offset,
-                              work.bucket_entry, work.list_reach, SAFE_FRACTION, model.thickness, work.found,
+                              work.bucket_entry, work.margin, model.thickness, work.found,
                               work.count)  # fmt: skip
         if largest <= work.found.shape[1]:
             break
@@ -310,31 +309,29 @@ def _common_move(x_from, x_to, inv_mass, move):
 
 
 @njit(cache=True, parallel=True)
-def _list_margins(reach, fraction, list_margin, thickness, margin, list_reach):
-    """margin[p] = ``list_margin * reach[p] / fraction + thickness`` [m], how far p may drift before the list is
-    made again; list_reach = what grows the boxes by ``thickness / 2 + margin`` (``_pad``)."""
+def _list_margins(reach, list_margin, thickness, margin):
+    """margin[p] = ``list_margin * reach[p] + thickness`` [m], how far p may drift before the list is made again."""
     for p in prange(reach.shape[0]):
-        margin[p] = list_margin * reach[p] / fraction + thickness
-        list_reach[p] = fraction * margin[p]
+        margin[p] = list_margin * reach[p] + thickness
 
 
 @njit(cache=True, inline="always")
-def _feature_holds(margin, drift, reach, fraction, a, b, c):
+def _feature_holds(margin, drift, reach, a, b, c):
     """Whether a feature of vertices a, b, c (repeated for a vertex or an edge) keeps its listed pairs valid:
-    its largest margin covers its largest drift plus its largest reach / fraction."""
+    its largest margin covers its largest drift plus its largest reach."""
     room = max(margin[a], margin[b], margin[c])
-    need = max(drift[a], drift[b], drift[c]) + max(reach[a], reach[b], reach[c]) / fraction
+    need = max(drift[a], drift[b], drift[c]) + max(reach[a], reach[b], reach[c])
     return room >= need
 
 
 @njit(cache=True, parallel=True)
-def _list_expired(triangles, edges, x, x_listed, inv_mass, reach, margin, fraction, u, drift):
+def _list_expired(triangles, edges, x, x_listed, inv_mass, reach, margin, u, drift):
     """Whether a pair outside the list may have come within reach: a feature's drift since the list was made
-    (relative to the common drift u) plus its reach / fraction outgrew its margin. u and drift are scratch.
+    (relative to the common drift u) plus its reach outgrew its margin. u and drift are scratch.
 
     Two features A, B not listed were farther apart than ``thickness + margin_A + margin_B`` (their pads); their
     distance shrank by at most ``drift_A + drift_B`` (weights summing to 1 on each side), and they matter this
-    step only when closer than ``thickness + (reach_A + reach_B) / fraction``.
+    step only when closer than ``thickness + reach_A + reach_B``: then they could touch or cross (``_near_pairs``).
     """
     _common_move(x_listed, x, inv_mass, u)
     for p in prange(x.shape[0]):
@@ -342,12 +339,12 @@ def _list_expired(triangles, edges, x, x_listed, inv_mass, reach, margin, fracti
         drift[p] = np.sqrt(dx * dx + dy * dy + dz * dz)
     broken = 0
     for p in prange(x.shape[0]):
-        broken += not _feature_holds(margin, drift, reach, fraction, p, p, p)
+        broken += not _feature_holds(margin, drift, reach, p, p, p)
     for t in prange(triangles.shape[0]):
-        broken += not _feature_holds(margin, drift, reach, fraction, triangles[t, 0], triangles[t, 1], triangles[t, 2])
+        broken += not _feature_holds(margin, drift, reach, triangles[t, 0], triangles[t, 1], triangles[t, 2])
     for e in prange(edges.shape[0]):
         a, b = edges[e, 0], edges[e, 1]
-        broken += not _feature_holds(margin, drift, reach, fraction, a, b, b)
+        broken += not _feature_holds(margin, drift, reach, a, b, b)
     return broken > 0
 
 
@@ -373,18 +370,17 @@ def _vertex_reach(x_in, x_out, move, inv_mass, slack, cap, reach):
 
 
 @njit(cache=True, inline="always")
-def _pad(reach, fraction, thickness, p):
-    """How far [m] beyond a feature with particle p pairs are looked for: thickness / 2 + its reach / fraction."""
-    return 0.5 * thickness + reach[p] / fraction
+def _pad(margin, thickness, p):
+    """How far [m] beyond a feature with particle p pairs are looked for: thickness / 2 + its margin."""
+    return 0.5 * thickness + margin[p]
 
 
 @njit(cache=True, parallel=True)
-def _triangle_boxes(x, triangles, reach, fraction, thickness, lo, hi, sides):
+def _triangle_boxes(x, triangles, margin, thickness, lo, hi, sides):
     """Bounding boxes of the triangles grown by their pads; return the hash cell size, the largest box side [m]."""
     for t in prange(triangles.shape[0]):
         a, b, c = triangles[t, 0], triangles[t, 1], triangles[t, 2]
-        pad = max(_pad(reach, fraction, thickness, a), _pad(reach, fraction, thickness, b),
-                  _pad(reach, fraction, thickness, c))  # fmt: skip
+        pad = max(_pad(margin, thickness, a), _pad(margin, thickness, b), _pad(margin, thickness, c))
         side = 0.0
         for k in range(3):
             lo[t, k] = min(x[a, k], x[b, k], x[c, k]) - pad
@@ -436,8 +432,8 @@ def _point_near_box(x, v, lo, hi, u, pad):
 
 
 @njit(cache=True, inline="always")
-def _edge_pad(edges, e, reach, fraction, thickness):
-    return max(_pad(reach, fraction, thickness, edges[e, 0]), _pad(reach, fraction, thickness, edges[e, 1]))
+def _edge_pad(edges, e, margin, thickness):
+    return max(_pad(margin, thickness, edges[e, 0]), _pad(margin, thickness, edges[e, 1]))
 
 
 @njit(cache=True, inline="always")
@@ -452,8 +448,8 @@ def _edges_near(x, edges, e, f, reach):
 
 
 @njit(cache=True, inline="always")
-def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo, hi, reach, fraction,
-                   thickness, out, start, capacity):  # fmt: skip
+def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo, hi, margin, thickness,
+                   out, start, capacity):  # fmt: skip
     """Count the feature pairs of triangles t and u that share no vertex; store them from row ``start`` of out."""
     found = 0
     for side in range(2):
@@ -464,7 +460,7 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
             if vertex_owner[v] != first or v == triangles[second, 0] or v == triangles[second, 1] or (
                     v == triangles[second, 2]):  # fmt: skip
                 continue
-            if not _point_near_box(x, v, lo, hi, second, _pad(reach, fraction, thickness, v)):
+            if not _point_near_box(x, v, lo, hi, second, _pad(margin, thickness, v)):
                 continue
             if start + found < capacity:
                 out[start + found, 0], out[start + found, 1], out[start + found, 2] = PAIR_VERTEX_TRIANGLE, v, second
@@ -481,8 +477,8 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
             if (edges[e, 0] == edges[f, 0] or edges[e, 0] == edges[f, 1] or edges[e, 1] == edges[f, 0]
                     or edges[e, 1] == edges[f, 1]):  # fmt: skip
                 continue
-            reach_ef = _edge_pad(edges, e, reach, fraction, thickness) + _edge_pad(edges, f, reach, fraction, thickness)
-            if not _edges_near(x, edges, e, f, reach_ef):
+            pad = _edge_pad(edges, e, margin, thickness) + _edge_pad(edges, f, margin, thickness)
+            if not _edges_near(x, edges, e, f, pad):
                 continue
             if start + found < capacity:
                 out[start + found, 0], out[start + found, 1], out[start + found, 2] = PAIR_EDGE_EDGE, e, f
@@ -492,7 +488,7 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
 
 @njit(cache=True, parallel=True)
 def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo, hi, triangle_cell, table_size,
-                bucket_offset, bucket_entry, reach, fraction, thickness, found, count):  # fmt: skip
+                bucket_offset, bucket_entry, margin, thickness, found, count):  # fmt: skip
     """Write the feature pairs of triangle t with the triangles after it whose boxes overlap into ``found[t]``.
 
     A box is no wider than a cell, so overlapping boxes have their centres in neighbouring cells.
@@ -515,7 +511,7 @@ def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, x, l
                     continue
                 if _boxes_overlap(lo, hi, t, u):
                     total += _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo,
-                                            hi, reach, fraction, thickness, found[t], total, capacity)  # fmt: skip
+                                            hi, margin, thickness, found[t], total, capacity)  # fmt: skip
         count[t] = total
     return count.max() if count.size else 0
 
