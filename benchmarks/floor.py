@@ -2,7 +2,7 @@
 
 Measures, in one run: memory bandwidth (a STREAM-like triad over arrays far larger than the caches, and the
 same at the size of an N x N cloth's spring arrays), floating-point throughput (independent fused
-multiply-adds, and the square roots and divisions a spring needs), all in numba on every thread. Then it
+multiply-adds, vectorised, and the square roots and divisions a spring needs), all in numba on every thread. Then it
 counts what one spring costs in clothsim's symplectic Euler kernel (``clothsim.sim.springs.spring_force``,
 visited from both ends): bytes streamed and flops, and prints the floor ``max(bytes / bandwidth, flops /
 throughput)`` next to the measured ns per spring. Run: ``.venv/bin/python benchmarks/floor.py``.
@@ -37,23 +37,18 @@ def triad(a, b, c, s):
         a[i] = b[i] + s * c[i]
 
 
-@njit(cache=True, parallel=True)
+@njit(cache=True, parallel=True, fastmath={"contract"})
 def fma_throughput(repeats, lanes):
-    """``repeats`` rounds of 8 independent multiply-adds on each of ``lanes`` lanes; returns a checksum."""
+    """``repeats`` rounds of 128 independent multiply-adds on each of ``lanes`` lanes, which LLVM vectorises
+    (the spring gather is vectorised too: ``clothsim.sim.springs``); returns a checksum."""
     total = 0.0
     for lane in prange(lanes):
-        a0, a1, a2, a3, a4, a5, a6, a7 = 1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7
+        acc = np.ones(128)
         m = 0.999999 + lane * 1e-12
         for _ in range(repeats):
-            a0 = a0 * m + 1e-7
-            a1 = a1 * m + 1e-7
-            a2 = a2 * m + 1e-7
-            a3 = a3 * m + 1e-7
-            a4 = a4 * m + 1e-7
-            a5 = a5 * m + 1e-7
-            a6 = a6 * m + 1e-7
-            a7 = a7 * m + 1e-7
-        total += a0 + a1 + a2 + a3 + a4 + a5 + a6 + a7
+            for k in range(128):
+                acc[k] = acc[k] * m + 1e-7
+        total += acc.sum()
     return total
 
 
@@ -85,12 +80,12 @@ def main() -> None:
     threads = numba.get_num_threads()
     dram = bandwidth(2**25)  # 3 x 256 MiB
     lanes = 64 * threads
-    fma_seconds = best_of(lambda: fma_throughput(200_000, lanes))
-    flops = 2 * 8 * 200_000 * lanes / fma_seconds
+    fma_seconds = best_of(lambda: fma_throughput(20_000, lanes))
+    flops = 2 * 128 * 20_000 * lanes / fma_seconds
     x, out = np.random.default_rng(0).uniform(0.5, 2.0, 2**22), np.zeros(2**22)
     roots = x.size / best_of(lambda: root_throughput(x, out))
-    print(f"# {threads} numba threads: DRAM triad {dram / 1e9:.1f} GB/s, scalar FMA {flops / 1e9:.1f} GFLOP/s "
-          f"(no SIMD: a spring gather does not vectorise), sqrt + divide {roots / 1e6:.0f} M/s")  # fmt: skip
+    print(f"# {threads} numba threads: DRAM triad {dram / 1e9:.1f} GB/s, SIMD FMA {flops / 1e9:.1f} GFLOP/s, "
+          f"sqrt + divide {roots / 1e6:.0f} M/s")  # fmt: skip
     print(f"# one spring (two visits): {2 * BYTES_PER_VISIT} bytes, {2 * FLOPS_PER_VISIT} flops, "
           f"{ROOTS_PER_VISIT} sqrt + divide")  # fmt: skip
     print(f"{'N':>5} {'springs':>8} {'cache GB/s':>10} {'floor ns':>9} {'bound':>7} {'measured ns':>12} {'/ floor':>8}")
