@@ -19,10 +19,10 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
    triangles, so each pair is found once. The list is kept while no feature has drifted so far
    (relative to the cloth's mean drift) from where it was made that a pair outside it could come
    within reach: ``drift + reach <= margin`` for every vertex, edge and triangle.
-3. Step bound: each listed pair whose distance d at ``x_in`` its vertices' reaches could close (or that
-   could end within ``REPULSION_SPAN`` thicknesses, step 4) bounds each of its vertices' displacement
-   relative to u over the step to ``SAFE_FRACTION * d`` (and to its reach); the others cannot close their
-   distance, however their vertices move within their reaches. A point of a feature is a
+3. Step bound: each listed pair whose distance d at ``x_in`` its features' reaches could close
+   (``d <= reach_A + reach_B``, a feature's reach the largest of its vertices') bounds each of its vertices'
+   displacement relative to u over the step to ``SAFE_FRACTION * d``; every other displacement is bounded by
+   its reach, so the other pairs cannot close their distance. A point of a feature is a
    fixed convex combination of its vertices and the gap between two points is ``sum_k c_k x_k`` with
    ``sum_k c_k = 0`` and ``sum_k |c_k| = 2`` (step 4), so u cancels and two features d apart approach
    by at most ``2 SAFE_FRACTION d < d`` during the (linear) step: no vertex passes through a triangle
@@ -39,8 +39,9 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
 5. The bound is applied last (displacements relative to u longer than it are shortened), then the
    velocities of a dynamic solver change by ``dx / dt``.
 
-Next to another layer a vertex moves at most ``SAFE_FRACTION * thickness`` per step. The thickness
-should stay below half the mean edge length, or a layer's own neighbours act as other layers.
+Next to another layer d away a vertex's step is held to ``SAFE_FRACTION * d`` once the two sides' reaches
+could close d; steps that could not are left alone. The thickness should stay below half the mean edge
+length, or a layer's own neighbours act as other layers.
 """
 
 import numba
@@ -161,9 +162,8 @@ def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorks
     near = _near_pairs(pairs, model.triangles, model.edges, x_in, work.list_distance, work.one_layer, work.drift,
                        work.reach, REPULSION_SPAN * model.thickness, work.chunk_vertex_offset, work.chunk_vertex,
                        work.chunk_slack[:chunks], work.distance, work.flag, work.chunk_start, work.near)  # fmt: skip
-    work.bound[:] = work.reach
-    _vertex_bounds(pairs, work.near[:near], model.triangles, model.edges, work.distance, SAFE_FRACTION, work.bound,
-                   work.partial_bound)  # fmt: skip
+    _vertex_bounds(pairs, work.near[:near], model.triangles, model.edges, work.distance, work.reach, SAFE_FRACTION,
+                   work.bound, work.partial_bound)  # fmt: skip
     work.contacts = _repel(pairs, work.near[:near], model.triangles, model.edges, x_in, x_out, model.inv_mass,
                            model.thickness, model.self_friction, work.one_layer, work.active)  # fmt: skip
     return _apply_bound(x_in, x_out, v_out, work.x_before, move, work.bound, dt if dynamic else 0.0, work.clamped)
@@ -613,21 +613,26 @@ def _near_distances(pairs, near, triangles, edges, x, distance):
 
 
 @njit(cache=True, parallel=True)
-def _vertex_bounds(pairs, near, triangles, edges, distance, fraction, bound, partial):
-    """bound[i] = min(bound[i], fraction * the distance [m] of each near pair involving vertex i).
+def _vertex_bounds(pairs, near, triangles, edges, distance, reach, fraction, bound, partial):
+    """bound[i] = min(reach[i], fraction * the distance [m] of each near pair involving vertex i whose
+    vertices' reaches could close it); a pair farther apart cannot, and leaves its vertices their reach.
 
     Each thread takes the minimum into its own row of ``partial`` (threads x particles, scratch), then the rows
     are merged: a scatter without atomics.
     """
     for row in prange(partial.shape[0]):
-        partial[row, :] = bound
+        partial[row, :] = reach
     for a in prange(near.shape[0]):
         k = near[a]
+        a0, a1, b0, b1, b2 = _pair_vertices(pairs[k], triangles, edges)
+        if distance[k] > max(reach[a0], reach[a1]) + max(reach[b0], reach[b1], reach[b2]):
+            continue
         row = get_thread_id()
         d = fraction * distance[k]
-        for i in _pair_vertices(pairs[k], triangles, edges):
+        for i in (a0, a1, b0, b1, b2):
             partial[row, i] = min(partial[row, i], d)
     for i in prange(bound.shape[0]):
+        bound[i] = reach[i]
         for row in range(partial.shape[0]):
             bound[i] = min(bound[i], partial[row, i])
 
