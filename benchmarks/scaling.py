@@ -48,7 +48,7 @@ def rate(model: Model, solver_name: str, substeps: int, budget: float, settle: f
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[32, 64, 128, 256, 512, 1024])
-    parser.add_argument("--self-sizes", type=int, nargs="+", default=[32, 64, 128])
+    parser.add_argument("--self-sizes", type=int, nargs="+", default=[32, 64, 128, 256])
     parser.add_argument("--seconds", type=float, default=1.5, help="time budget per measurement [s]")
     args = parser.parse_args()
     machine = f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores, {numba.get_num_threads()} threads"
