@@ -48,6 +48,8 @@ def project_out(px, py, pz, kind, params, data, pose, thickness):
     """
     for c in range(kind.shape[0]):
         lx, ly, lz = to_local(pose[c], px, py, pz)
+        if shape_distance(kind[c], params[c], data, lx, ly, lz) >= thickness[c]:
+            continue  # clear of it: settled without the normal (most points, most colliders)
         lx, ly, lz, _, _, _, touching = _push_out(kind[c], params[c], data, thickness[c], lx, ly, lz)
         if touching:
             px, py, pz = to_world(pose[c], lx, ly, lz)

@@ -4,7 +4,7 @@ from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
-from numba import njit, prange
+from numba import njit, prange, uintp
 
 from clothsim.sim.collision import CollisionPass
 from clothsim.sim.contacts import project_out
@@ -90,21 +90,31 @@ def relaxation_kernel(
         mx = g_scale * gravity[0]
         my = g_scale * gravity[1]
         mz = g_scale * gravity[2]
-        # spring relaxation
-        for entry in range(neighbour_offset[p], neighbour_offset[p + 1]):
-            q = neighbour[entry]
-            rest = neighbour_rest_length[entry]
-            dx = x_in[q, 0] - x_in[p, 0]
-            dy = x_in[q, 1] - x_in[p, 1]
-            dz = x_in[q, 2] - x_in[p, 2]
-            length = np.sqrt(dx * dx + dy * dy + dz * dz)
-            if length > 0.0:
-                scale = ((length - rest) / rest) * small_amount / length
-                mx += scale * dx
-                my += scale * dy
-                mz += scale * dz
+        sx, sy, sz = _spring_move(p, x_in, neighbour_offset, neighbour, neighbour_rest_length, small_amount)
+        mx += sx
+        my += sy
+        mz += sz
         # collider projection
         x_out[p, 0], x_out[p, 1], x_out[p, 2] = project_out(
             x_in[p, 0] + mx, x_in[p, 1] + my, x_in[p, 2] + mz,
             collider_kind, collider_params, collider_data, collider_pose, collider_thickness,
         )  # fmt: skip
+
+
+# compiled apart so that its flags stay on its instructions (see clothsim.sim.springs.spring_force)
+@njit(cache=True, fastmath={"reassoc", "contract"})
+def _spring_move(p, x, neighbour_offset, neighbour, neighbour_rest_length, small_amount):
+    """The spring relaxation of particle p [m]: ``sum_q (d / L) ((L - L0) / L0) small_amount``, ``d = x_q - x_p``."""
+    mx = my = mz = 0.0
+    px, py, pz = x[p, 0], x[p, 1], x[p, 2]
+    for entry in range(uintp(neighbour_offset[p]), uintp(neighbour_offset[p + 1])):
+        q = uintp(neighbour[entry])
+        rest = neighbour_rest_length[entry]
+        dx, dy, dz = x[q, 0] - px, x[q, 1] - py, x[q, 2] - pz
+        length = np.sqrt(dx * dx + dy * dy + dz * dz)
+        if length > 0.0:
+            scale = ((length - rest) / rest) * small_amount / length
+            mx += scale * dx
+            my += scale * dy
+            mz += scale * dz
+    return mx, my, mz
