@@ -11,14 +11,14 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
    the push below), at most ``SAFE_FRACTION * SEARCH_CAP`` mean edge lengths (a speed cap; a run that
    hits it is diagnosed as a runaway).
 2. Broad phase: every vertex-triangle and edge-edge pair that shares no vertex and is closer than
-   ``thickness + margin_A + margin_B`` at ``x_in``, from the triangles' bounding boxes grown by
-   ``thickness / 2 + margin`` in a spatial hash (Teschner et al. 2003, "Optimized spatial hashing for
-   collision detection of deformable objects"); a feature's margin is the largest of its vertices',
-   ``LIST_MARGIN * reach + thickness`` when the list is made, so a resting part of the
-   cloth lists few pairs however fast another part moves. Each vertex and edge is owned by one of its
-   triangles, so each pair is found once. The list is kept while no feature has drifted so far
-   (relative to the cloth's mean drift) from where it was made that a pair outside it could come
-   within reach: ``drift + reach <= margin`` for every vertex, edge and triangle.
+   ``thickness + margin_A + margin_B`` at ``x_in``: the triangles' bounding boxes grown by
+   ``thickness / 2 + margin`` are matched in a spatial hash (Teschner et al. 2003, "Optimized spatial
+   hashing for collision detection of deformable objects"), then each pair's distance is checked exactly.
+   A feature's margin is the largest of its vertices', ``LIST_MARGIN * reach + thickness`` when the list is
+   made, so a resting part of the cloth lists few pairs however fast another part moves. Each vertex and
+   edge is owned by one of its triangles, so each pair is found once. The list is kept while no feature
+   has drifted so far (relative to the cloth's mean drift) from where it was made that a pair outside it
+   could come within reach: ``drift + reach <= margin`` for every vertex, edge and triangle.
 3. Step bound: each listed pair whose distance d at ``x_in`` its features' reaches could close
    (``d <= reach_A + reach_B``, a feature's reach the largest of its vertices') bounds each of its vertices'
    displacement relative to u over the step to ``SAFE_FRACTION * d``; every other displacement is bounded by
@@ -82,6 +82,7 @@ class SelfCollisionWorkspace:
         self.bucket_entry = np.zeros(triangle_count, dtype=np.int32)
         self.triangle_cell = np.zeros((triangle_count, 3), dtype=np.int64)
         self.found = np.zeros((triangle_count, 16, 3), dtype=np.int32)
+        self.found_distance = np.zeros((triangle_count, 16))
         self.count = np.zeros(triangle_count, dtype=np.int64)
         self.pair_offset = np.zeros(triangle_count + 1, dtype=np.int64)
         self.pairs = np.zeros((4 * triangle_count, 3), dtype=np.int32)
@@ -195,15 +196,15 @@ def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
     while True:
         largest = _find_pairs(model.triangles, model.triangle_edges, model.edges, model.vertex_owner, model.edge_owner,
                               x_in, work.lo, work.hi, work.triangle_cell, work.table_size, work.bucket_offset,
-                              work.bucket_entry, work.margin, model.thickness, work.found,
+                              work.bucket_entry, work.margin, model.thickness, work.found, work.found_distance,
                               work.count)  # fmt: skip
         if largest <= work.found.shape[1]:
             break
         work.found = np.zeros((model.triangle_count, int(1.5 * largest), 3), dtype=np.int32)
+        work.found_distance = np.zeros((model.triangle_count, int(1.5 * largest)))
     total = int(work.count.sum())
     work.reserve(total)
-    _compact(work.found, work.count, work.pair_offset, work.pairs)
-    _pair_distances(work.pairs[:total], model.triangles, model.edges, x_in, work.list_distance)
+    _compact(work.found, work.found_distance, work.count, work.pair_offset, work.pairs, work.list_distance)
     work.drift[:] = 0.0
     _mark_one_layer(work.pairs[:total], model.triangles, model.edges, model.edge_neighbour_offset,
                     model.edge_neighbour, model.x_rest, REST_SEPARATION * model.thickness, work.one_layer)  # fmt: skip
@@ -449,8 +450,9 @@ def _edges_near(x, edges, e, f, reach):
 
 @njit(cache=True, inline="always")
 def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo, hi, margin, thickness,
-                   out, start, capacity):  # fmt: skip
-    """Count the feature pairs of triangles t and u that share no vertex; store them from row ``start`` of out."""
+                   out, out_distance, start, capacity):  # fmt: skip
+    """Count the feature pairs of triangles t and u that share no vertex and are within ``thickness`` plus both
+    features' margins; store them and their distances [m] from row ``start`` of out and out_distance."""
     found = 0
     for side in range(2):
         first, second = (t, u) if side == 0 else (u, t)
@@ -462,8 +464,15 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
                 continue
             if not _point_near_box(x, v, lo, hi, second, _pad(margin, thickness, v)):
                 continue
+            i1, i2, i3 = triangles[second, 0], triangles[second, 1], triangles[second, 2]
+            reach = thickness + margin[v] + max(margin[i1], margin[i2], margin[i3])
+            d2 = point_triangle_closest(x[v, 0], x[v, 1], x[v, 2], x[i1, 0], x[i1, 1], x[i1, 2], x[i2, 0], x[i2, 1],
+                                        x[i2, 2], x[i3, 0], x[i3, 1], x[i3, 2])[0]  # fmt: skip
+            if d2 > reach * reach:
+                continue
             if start + found < capacity:
                 out[start + found, 0], out[start + found, 1], out[start + found, 2] = PAIR_VERTEX_TRIANGLE, v, second
+                out_distance[start + found] = np.sqrt(d2)
             found += 1
     # edges owned by t against edges owned by u
     for a in range(3):
@@ -480,15 +489,22 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
             pad = _edge_pad(edges, e, margin, thickness) + _edge_pad(edges, f, margin, thickness)
             if not _edges_near(x, edges, e, f, pad):
                 continue
+            i0, i1, i2, i3 = edges[e, 0], edges[e, 1], edges[f, 0], edges[f, 1]
+            reach = thickness + max(margin[i0], margin[i1]) + max(margin[i2], margin[i3])
+            d2 = segment_segment_closest(x[i0, 0], x[i0, 1], x[i0, 2], x[i1, 0], x[i1, 1], x[i1, 2], x[i2, 0],
+                                         x[i2, 1], x[i2, 2], x[i3, 0], x[i3, 1], x[i3, 2])[0]  # fmt: skip
+            if d2 > reach * reach:
+                continue
             if start + found < capacity:
                 out[start + found, 0], out[start + found, 1], out[start + found, 2] = PAIR_EDGE_EDGE, e, f
+                out_distance[start + found] = np.sqrt(d2)
             found += 1
     return found
 
 
 @njit(cache=True, parallel=True)
 def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo, hi, triangle_cell, table_size,
-                bucket_offset, bucket_entry, margin, thickness, found, count):  # fmt: skip
+                bucket_offset, bucket_entry, margin, thickness, found, found_distance, count):  # fmt: skip
     """Write the feature pairs of triangle t with the triangles after it whose boxes overlap into ``found[t]``.
 
     A box is no wider than a cell, so overlapping boxes have their centres in neighbouring cells.
@@ -511,14 +527,16 @@ def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, x, l
                     continue
                 if _boxes_overlap(lo, hi, t, u):
                     total += _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo,
-                                            hi, margin, thickness, found[t], total, capacity)  # fmt: skip
+                                            hi, margin, thickness, found[t], found_distance[t], total,
+                                            capacity)  # fmt: skip
         count[t] = total
     return count.max() if count.size else 0
 
 
 @njit(cache=True, parallel=True)
-def _compact(found, count, offset, pairs):
-    """Concatenate the rows ``found[t, :count[t]]`` into ``pairs``; ``offset`` gets the running sums."""
+def _compact(found, found_distance, count, offset, pairs, distance):
+    """Concatenate the rows ``found[t, :count[t]]`` into ``pairs`` and their distances into ``distance``;
+    ``offset`` gets the running sums."""
     offset[0] = 0
     for t in range(count.shape[0]):
         offset[t + 1] = offset[t] + count[t]
@@ -526,6 +544,7 @@ def _compact(found, count, offset, pairs):
         for k in range(count[t]):
             for c in range(3):
                 pairs[offset[t] + k, c] = found[t, k, c]
+            distance[offset[t] + k] = found_distance[t, k]
 
 
 @njit(cache=True, inline="always")
@@ -542,12 +561,6 @@ def _stencil(pair, triangles, edges, x):
     d2, s, t = segment_segment_closest(x[i0, 0], x[i0, 1], x[i0, 2], x[i1, 0], x[i1, 1], x[i1, 2],
                                        x[i2, 0], x[i2, 1], x[i2, 2], x[i3, 0], x[i3, 1], x[i3, 2])  # fmt: skip
     return i0, i1, i2, i3, 1.0 - s, s, t - 1.0, -t, d2
-
-
-@njit(cache=True, parallel=True)
-def _pair_distances(pairs, triangles, edges, x, distance):
-    for k in prange(pairs.shape[0]):
-        distance[k] = np.sqrt(_stencil(pairs[k], triangles, edges, x)[8])
 
 
 @njit(cache=True, inline="always")
