@@ -188,7 +188,8 @@ def _sank(x, x_before, clamped, kind, params, data, pose, thickness):
 
 
 def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
-    """Find every feature pair whose grown boxes (``work.margin``) overlap at ``x_in``, and which are of one layer."""
+    """List every feature pair within thickness plus both margins (``work.margin``) at ``x_in``, its distance and
+    whether it is of one layer, and chunk the list."""
     cell = _triangle_boxes(x_in, model.triangles, work.margin, model.thickness, work.lo, work.hi,
                            work.sides)  # fmt: skip
     _bin_triangles(work.lo, work.hi, work.lo.min(axis=0), cell, work.table_size, work.triangle_cell,
