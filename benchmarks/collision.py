@@ -2,8 +2,8 @@
 
 Prints, in one run: (1) steps/s of the default scene (xpbd, continuum) at N x N with self-collision off
 (the baseline) and on, the ratio, and the share of the step spent in collision; (2) the same for the
-contact scenes (crumple: a heap, every layer in contact; torus_drop: a body and a heap), measured over
-their whole runs. Run: ``.venv/bin/python benchmarks/collision.py``.
+default scene as shipped (sphere) and the contact scenes (crumple: a heap, every layer in contact;
+torus_drop: a body and a heap), measured over their whole runs. Run: ``.venv/bin/python benchmarks/collision.py``.
 """
 
 import time
@@ -36,7 +36,7 @@ def main() -> None:
         on, share = measure("sphere", size, 20)
         print(f"{n:>33d}{off:>16,.0f}{on:>15,.0f}{on / off:>9.2f}{share:>18.0%}")
     print("\nscene        steps/s   collision share   (whole run)")
-    for scene in ("crumple", "torus_drop", "napkin_ball"):
+    for scene in ("sphere", "crumple", "torus_drop", "napkin_ball"):
         frames = load_scene(scene).output.frames - 1
         rate, share = measure(scene, [], frames)
         print(f"{scene:<12s}{rate:>8,.0f}{share:>18.0%}")

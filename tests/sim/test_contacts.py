@@ -25,6 +25,19 @@ def test_fast_particles_do_not_tunnel_through_a_thin_plate():
     np.testing.assert_allclose(phi, plate.thickness, atol=1e-9)
 
 
+def test_a_fast_thin_plate_sweeps_up_what_it_passes():
+    """Resting particles, a 4 mm plate rising at 40 m/s (6.7 cm per step): the plate would pass them within a
+    step, so what counts is the step relative to the plate, not the particles' own (zero) step."""
+    plate = ColliderBox(center=(0.0, 0.0, -0.05), size=(2.0, 2.0, 0.004), thickness=0.001,
+                        motion=Motion(velocity=(0.0, 0.0, 40.0)))  # fmt: skip
+    model = grid_model((5, 5), stiffness=(0.0, 0.0, 0.0), center=(0.0, 0.0, 0.0), gravity=(0.0, 0.0, 0.0),
+                       colliders=(plate,))  # fmt: skip
+    frames = run(model, 1, substeps=10)
+    plate_z = -0.05 + 40.0 * frames[-1].t
+    assert np.all(frames[-1].x[:, 2] > plate_z)  # carried on top of the plate, not left below it
+    np.testing.assert_allclose(frames[-1].v[:, 2], 40.0, rtol=1e-3)
+
+
 def test_a_fast_sphere_carries_what_it_hits_head_on():
     ball = ColliderSphere(center=(0.0, 0.0, -0.3), radius=0.05, motion=Motion(velocity=(0.0, 0.0, 30.0)))
     # a 2 mm patch of free particles on the sphere's path, which meets them head on

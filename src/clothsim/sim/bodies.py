@@ -36,7 +36,7 @@ from clothsim.geometry import sdf
 from clothsim.geometry.collider_meshes import collider_surface
 from clothsim.geometry.colliders import Vec3, shape_row
 from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
-from clothsim.sim.contacts import sweep
+from clothsim.sim.contacts import clears, sweep
 
 BODY_STATE_WIDTH = 13
 """Floats per body of ``Model.body_initial``: x [m], q (w, x, y, z), v [m/s], w [rad/s]."""
@@ -460,6 +460,8 @@ def couple_cloth(x_in, x_out, v_out, inv_mass, thickness, body_x, body_v, body_w
                 continue
             ax, ay, az = to_local(pose_in[b], x_in[p, 0], x_in[p, 1], x_in[p, 2])
             bx, by, bz = to_local(pose_out[b], px, py, pz)
+            if clears(kind[b], params[b], data, gap, bx, by, bz, (bx - ax) ** 2 + (by - ay) ** 2 + (bz - az) ** 2):
+                continue
             bx, by, bz, nx, ny, nz, touching = sweep(kind[b], params[b], data, gap, ax, ay, az, bx, by, bz)
             if not touching:
                 continue

@@ -69,6 +69,7 @@ def clears(kind, params, data, thickness, bx, by, bz, step_squared):
 def sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
     """Move local end point b out of the collider along the path from a, without tunnelling.
 
+    Callers first settle the steps that ``clears`` the collider (most of them), which this does not repeat.
     If a starts clear of the offset surface ``phi = thickness``, the segment a -> b is sphere-traced
     to its first contact h (to within ``TRACE_TOLERANCE`` of the thickness); the part of the motion past the
     tangent plane at h is removed and b put on the offset surface. Then b is projected to the offset surface
@@ -79,8 +80,6 @@ def sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
         meaningful when touching), and whether the point is in contact.
     """
     sx, sy, sz = bx - ax, by - ay, bz - az
-    if clears(kind, params, data, thickness, bx, by, bz, sx * sx + sy * sy + sz * sz):
-        return bx, by, bz, 0.0, 0.0, 1.0, False
     length = np.sqrt(sx * sx + sy * sy + sz * sz)
     phi_a, nx, ny, nz = shape_sdf(kind, params, data, ax, ay, az)
     touching = False
@@ -131,12 +130,12 @@ def resolve_contact(
         ``(px, py, pz, vx, vy, vz)``: position [m] and velocity [m/s] after contact.
     """
     for c in range(kind.shape[0]):
-        bx, by, bz = to_local(pose_out[c], px, py, pz)
-        # most particles are far from most colliders: settle that before the start point is transformed
-        sx, sy, sz = px - x0, py - y0, pz - z0
-        if clears(kind[c], params[c], data, thickness[c], bx, by, bz, sx * sx + sy * sy + sz * sz):
-            continue
         ax, ay, az = to_local(pose_in[c], x0, y0, z0)
+        bx, by, bz = to_local(pose_out[c], px, py, pz)
+        # the step in the collider's frame: a moving collider may pass a resting particle
+        sx, sy, sz = bx - ax, by - ay, bz - az
+        if clears(kind[c], params[c], data, thickness[c], bx, by, bz, sx * sx + sy * sy + sz * sz):
+            continue  # most particles, most colliders
         bx, by, bz, nx, ny, nz, touching = sweep(kind[c], params[c], data, thickness[c], ax, ay, az, bx, by, bz)
         if not touching:
             continue

@@ -574,6 +574,12 @@ def _pair_vertices(pair, triangles, edges):
     return edges[e, 0], edges[e, 1], edges[f, 0], edges[f, 1], edges[f, 1]
 
 
+@njit(cache=True, inline="always")
+def _closing(reach, a0, a1, b0, b1, b2):
+    """How far [m] a pair's features can approach over the step: the largest reach on each side, summed."""
+    return max(reach[a0], reach[a1]) + max(reach[b0], reach[b1], reach[b2])
+
+
 @njit(cache=True, parallel=True)
 def _near_pairs(pairs, triangles, edges, x, list_distance, one_layer, drift, reach, span, chunk_vertex_offset,
                 chunk_vertex, chunk_slack, distance, flag, chunk_start, near):  # fmt: skip
@@ -600,7 +606,7 @@ def _near_pairs(pairs, triangles, edges, x, list_distance, one_layer, drift, rea
             for k in range(chunk * CHUNK_PAIRS, min(pairs.shape[0], (chunk + 1) * CHUNK_PAIRS)):
                 a0, a1, b0, b1, b2 = _pair_vertices(pairs[k], triangles, edges)
                 lower = list_distance[k] - max(drift[a0], drift[a1]) - max(drift[b0], drift[b1], drift[b2])
-                closing = max(reach[a0], reach[a1]) + max(reach[b0], reach[b1], reach[b2])
+                closing = _closing(reach, a0, a1, b0, b1, b2)
                 flag[k] = lower < closing + (0.0 if one_layer[k] else span)
                 found += flag[k]
         chunk_start[chunk + 1] = found
@@ -639,7 +645,7 @@ def _vertex_bounds(pairs, near, triangles, edges, distance, reach, fraction, bou
     for a in prange(near.shape[0]):
         k = near[a]
         a0, a1, b0, b1, b2 = _pair_vertices(pairs[k], triangles, edges)
-        if distance[k] > max(reach[a0], reach[a1]) + max(reach[b0], reach[b1], reach[b2]):
+        if distance[k] > _closing(reach, a0, a1, b0, b1, b2):
             continue
         row = get_thread_id()
         d = fraction * distance[k]

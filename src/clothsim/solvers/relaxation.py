@@ -4,11 +4,12 @@ from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
-from numba import njit, prange, uintp
+from numba import njit, prange
 
 from clothsim.sim.collision import CollisionPass
 from clothsim.sim.contacts import project_out
 from clothsim.sim.model import Model
+from clothsim.sim.springs import spring_force
 from clothsim.sim.stability import largest_eigenvalue
 from clothsim.sim.state import State, update_collider_poses
 
@@ -42,17 +43,26 @@ class SolverRelaxation:
     dynamic: ClassVar[bool] = False
     default_model: ClassVar[str] = "springs"
     collisions: CollisionPass = field(default_factory=CollisionPass, init=False, repr=False, compare=False)
+    _workspace: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
         state_out.t = state_in.t + dt
         update_collider_poses(model, state_out)
         relaxation_kernel(
             state_in.x, state_out.x, state_out.v, model.inv_mass, model.gravity,
-            model.neighbour_offset, model.neighbour, model.neighbour_rest_length,
+            model.neighbour_offset, model.neighbour, model.neighbour_rest_length, self._weight_for(model),
             model.collider_kind, model.collider_params, model.collider_data, state_out.collider_pose,
-            model.collider_thickness, self.gravity_step, self.small_amount,
+            model.collider_thickness, self.gravity_step,
         )  # fmt: skip
         self.collisions.apply(model, state_in, state_out, dt, dynamic=False)
+
+    def _weight_for(self, model: Model) -> np.ndarray:
+        """``small_amount / L0`` per neighbour entry [1/step], made on the model's first step: the move is then
+        the spring gather ``sum_q w (L - L0) d / L`` (``clothsim.sim.springs.spring_force``)."""
+        work = self._workspace
+        if work.get("model") is not model:
+            work.update(model=model, weight=self.small_amount / model.neighbour_rest_length)
+        return work["weight"]
 
     def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
         """Warn when ``small_amount`` exceeds the Jacobi limit ``2 / lambda_max``, and about ignored forces."""
@@ -72,9 +82,8 @@ class SolverRelaxation:
 @njit(cache=True, parallel=True)
 def relaxation_kernel(
     x_in, x_out, v_out, inv_mass, gravity,
-    neighbour_offset, neighbour, neighbour_rest_length,
-    collider_kind, collider_params, collider_data, collider_pose, collider_thickness,
-    gravity_step, small_amount,
+    neighbour_offset, neighbour, neighbour_rest_length, weight,
+    collider_kind, collider_params, collider_data, collider_pose, collider_thickness, gravity_step,
 ):  # fmt: skip
     """Write ``x_out = x_in + move`` (see SolverRelaxation) for every particle, in parallel."""
     g_norm = np.sqrt(gravity[0] ** 2 + gravity[1] ** 2 + gravity[2] ** 2)
@@ -90,7 +99,8 @@ def relaxation_kernel(
         mx = g_scale * gravity[0]
         my = g_scale * gravity[1]
         mz = g_scale * gravity[2]
-        sx, sy, sz = _spring_move(p, x_in, neighbour_offset, neighbour, neighbour_rest_length, small_amount)
+        # spring relaxation: the spring gather with weights small_amount / L0
+        sx, sy, sz = spring_force(p, x_in, neighbour_offset, neighbour, neighbour_rest_length, weight)
         mx += sx
         my += sy
         mz += sz
@@ -99,22 +109,3 @@ def relaxation_kernel(
             x_in[p, 0] + mx, x_in[p, 1] + my, x_in[p, 2] + mz,
             collider_kind, collider_params, collider_data, collider_pose, collider_thickness,
         )  # fmt: skip
-
-
-# compiled apart so that its flags stay on its instructions (see clothsim.sim.springs.spring_force)
-@njit(cache=True, fastmath={"reassoc", "contract"})
-def _spring_move(p, x, neighbour_offset, neighbour, neighbour_rest_length, small_amount):
-    """The spring relaxation of particle p [m]: ``sum_q (d / L) ((L - L0) / L0) small_amount``, ``d = x_q - x_p``."""
-    mx = my = mz = 0.0
-    px, py, pz = x[p, 0], x[p, 1], x[p, 2]
-    for entry in range(uintp(neighbour_offset[p]), uintp(neighbour_offset[p + 1])):
-        q = uintp(neighbour[entry])
-        rest = neighbour_rest_length[entry]
-        dx, dy, dz = x[q, 0] - px, x[q, 1] - py, x[q, 2] - pz
-        length = np.sqrt(dx * dx + dy * dy + dz * dz)
-        if length > 0.0:
-            scale = ((length - rest) / rest) * small_amount / length
-            mx += scale * dx
-            my += scale * dy
-            mz += scale * dz
-    return mx, my, mz
