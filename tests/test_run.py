@@ -21,9 +21,12 @@ def test_outputs_of_a_short_run(tmp_path):
     assert validate_scene(tomllib.loads(trajectory.scene)) == scene  # the resolved scene reproduces the run
     report = json.loads((tmp_path / "run.json").read_text())
     assert report["status"] == "completed" and report["solver"] == "symplectic_euler"
-    assert report["particle_count"] == 120 and report["frames"] == 6 and report["steps"] == 6 * 40
+    substeps = report["per_frame"]["substeps"]
+    assert report["particle_count"] == 120 and report["frames"] == 6 and len(substeps) == 6
+    assert report["substeps"] == "auto" and report["steps"] == result.steps == sum(substeps)
+    assert report["substeps_range"] == [min(substeps), max(substeps)] and report["dt"] == 1 / 60 / max(substeps)
     assert report["spring_count"] == build_simulation(scene).model.spring_count
-    assert report["steps_per_second"] > 0 and result.steps == 240
+    assert report["steps_per_second"] > 0
     assert len(list((tmp_path / "obj").glob("frame_*.obj"))) == 7
 
 

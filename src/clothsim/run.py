@@ -2,6 +2,7 @@
 
 import contextlib
 import dataclasses
+import math
 import os
 import platform
 import signal
@@ -44,6 +45,7 @@ from clothsim.sim.model import Model, build_model
 from clothsim.sim.recording import Animation, Trajectory, shapes_of
 from clothsim.sim.simulate import simulate
 from clothsim.sim.state import State, initial_state
+from clothsim.sim.steps import StepPlan
 from clothsim.sim.textile import measure_cantilever, measure_drape
 from clothsim.solvers import Solver, make_solver
 
@@ -56,7 +58,7 @@ class Simulation:
     state: State
     solver: Solver
     frame_dt: float
-    substeps: int
+    substeps: StepPlan
     frame_count: int
 
 
@@ -81,7 +83,7 @@ def build_simulation(scene: Scene) -> Simulation:
     """
     mesh, corner_uv = cloth_from_scene(scene)
     material = material_from_scene(scene)
-    solver = make_solver(scene.solver.name, **scene.solver.model_dump(exclude={"name", "substeps"}))
+    solver = make_solver(scene.solver.name, **_solver_parameters(scene))
     continuum = (scene.cloth.model or solver.default_model) == "continuum"
     if not continuum and mesh.grid_resolution is None:
         raise SceneError('cloth.model: the springs model needs a grid cloth; use cloth.model = "continuum"')
@@ -116,14 +118,28 @@ def build_simulation(scene: Scene) -> Simulation:
         )
     except ValueError as error:
         raise SceneError(f"{scene.name}: {error}") from None
+    frame_dt = 1.0 / scene.output.fps
+    substeps = None if scene.solver.substeps == "auto" else scene.solver.substeps
+    stable = solver.stable_time_step(model) if substeps is None and solver.dynamic else math.inf
     return Simulation(
         model=model,
         state=initial_state(model),
         solver=solver,
-        frame_dt=1.0 / scene.output.fps,
-        substeps=scene.solver.substeps,
+        frame_dt=frame_dt,
+        substeps=StepPlan(model, frame_dt, substeps, stable_time_step=stable,
+                          min_substeps=solver.min_substeps, dynamic=solver.dynamic),  # fmt: skip
         frame_count=scene.output.frames,
     )
+
+
+def _solver_parameters(scene: Scene) -> dict:
+    """Return the solver keys as the solver classes take them: ``auto`` iterations as None, unset caps left out."""
+    parameters = scene.solver.model_dump(exclude={"name", "substeps"})
+    if parameters["iterations"] == "auto":
+        parameters["iterations"] = None
+    if parameters["max_iterations"] is None:
+        del parameters["max_iterations"]
+    return parameters
 
 
 def _self_collision_warnings(model: Model) -> list[str]:
@@ -189,13 +205,13 @@ def run_scene(
     check_memory(scene, force=force)
     sim = build_simulation(scene)
     model, solver = sim.model, sim.solver
-    warnings = solver.run_warnings(model, sim.frame_dt, sim.substeps) + _self_collision_warnings(model)
+    warnings = solver.run_warnings(model, sim.frame_dt, sim.substeps.last) + _self_collision_warnings(model)
     for warning in warnings:
         log(f"warning: {warning}")
     recording = _Recording(sim, scene)
     metrics = _FrameMetrics(model, solver, sim.substeps)
     if resume:
-        recording.resume(out)
+        recording.resume(out, solver)
     compile_seconds = _warm_up(sim)
     metrics.start()
 
@@ -218,11 +234,11 @@ def run_scene(
                 recording.add(state)
                 metrics.add(state)
                 if bar is not None:
-                    rate = (frame - first) * sim.substeps / (time.perf_counter() - start)
+                    rate = metrics.steps() / (time.perf_counter() - start)
                     bar.set_postfix_str(f"{rate:,.0f} steps/s", refresh=False)
                     bar.update(1)
                 if checkpoint_every and frame % checkpoint_every == 0 and frame < sim.frame_count:
-                    recording.save(out)
+                    recording.save(out, solver)
                 if stop.signal_number is not None:
                     message = f"interrupted after frame {frame}; continue with --resume"
                     status, failure = "interrupted", Interrupted(message, stop.signal_number)
@@ -234,8 +250,12 @@ def run_scene(
             if bar is not None:
                 bar.close()
     wall = time.perf_counter() - start
+    capped = metrics.capped_warning(first, scene.solver.tolerance)
+    if capped is not None:
+        warnings.append(capped)
+        log(f"warning: {capped}")
 
-    trajectory = recording.save(out)
+    trajectory = recording.save(out, solver)
     if status == "completed":
         shapes = shapes_of(model.colliders, [c.type for c in scene.colliders], model.bodies,
                            [b.type for b in scene.bodies])  # fmt: skip
@@ -244,7 +264,7 @@ def run_scene(
             if name in WRITERS:
                 WRITERS[name](out, animation)
         write_previews(out, animation, scene.output.formats, size=scene.output.resolution)
-    steps = (recording.frame - first) * sim.substeps
+    steps = metrics.steps()
     result = RunResult(
         out_dir=out, frames=recording.frame, steps=steps, wall_seconds=wall,
         steps_per_second=steps / wall if wall > 0 else 0.0, warnings=warnings, resumed_from=first,
@@ -252,6 +272,7 @@ def run_scene(
     report = _report(scene, sim, result, status, compile_seconds, failure)
     report["per_frame"] = metrics.report(first)
     report["collision_share"] = metrics.collision_share()
+    report.update(metrics.step_sizes(sim.frame_dt))
     report["measurements"] = _measurements(scene, model, recording.state.x) if status == "completed" else []
     write_json(out / "run.json", report)
     if failure is not None:
@@ -324,19 +345,22 @@ class _FrameMetrics:
 
     TOUCH_TOLERANCE = 1e-4  # [m]: a particle this close to its contact offset counts as touching
 
-    def __init__(self, model: Model, solver: Solver, substeps: int) -> None:
-        self.model, self.solver, self.substeps = model, solver, substeps
+    def __init__(self, model: Model, solver: Solver, plan: StepPlan) -> None:
+        self.model, self.solver, self.plan = model, solver, plan
         self.edges = mesh_edges(model.triangles)
         self.rest_length = np.linalg.norm(model.x_rest[self.edges[:, 1]] - model.x_rest[self.edges[:, 0]], axis=1)
-        names = ("largest_strain", "contacts", "body_contacts", "self_contacts", "step_seconds", "collision_seconds")
+        names = ("substeps", "largest_strain", "contacts", "body_contacts", "self_contacts", "step_seconds",
+                 "collision_seconds")  # fmt: skip
         self.series: dict[str, list] = {name: [] for name in names}
-        if hasattr(solver, "residual"):
-            self.series["residual"] = []
+        if hasattr(solver, "convergence"):
+            self.series.update(residual=[], sweeps=[], capped=[])
         self.last = time.perf_counter()
 
     def start(self) -> None:
         """Start timing the first frame, and drop the warm-up step's collision time."""
         self.solver.collisions.take_seconds()
+        if "residual" in self.series:
+            self.solver.convergence(self.model)
         self.last = time.perf_counter()
 
     def add(self, state: State) -> None:
@@ -344,16 +368,17 @@ class _FrameMetrics:
         model, collisions = self.model, self.solver.collisions
         collision_seconds, steps = collisions.take_seconds()
         values = {
+            "substeps": self.plan.last,
             "largest_strain": largest_edge_strain(state.x, self.edges, self.rest_length),
             "contacts": count_touching(state.x, model.collider_kind, model.collider_params, model.collider_data,
                                        state.collider_pose, model.collider_thickness, self.TOUCH_TOLERANCE),
             "body_contacts": collisions.cloth_body_contacts,
             "self_contacts": collisions.self_contacts,
-            "step_seconds": (now - self.last) / self.substeps,
+            "step_seconds": (now - self.last) / self.plan.last,
             "collision_seconds": collision_seconds / max(steps, 1),
         }  # fmt: skip
         if "residual" in self.series:
-            values["residual"] = self.solver.residual(self.model)
+            values.update(self.solver.convergence(self.model))
         for name, value in values.items():
             self.series[name].append(value)
         self.last = now
@@ -361,6 +386,29 @@ class _FrameMetrics:
     def report(self, first_frame: int) -> dict:
         """Return the series for run.json, from frame ``first_frame + 1`` on."""
         return {"first_frame": first_frame + 1, **self.series}
+
+    def steps(self) -> int:
+        """Return the steps taken so far."""
+        return sum(self.series["substeps"])
+
+    def step_sizes(self, frame_dt: float) -> dict:
+        """Return run.json's summary of the steps: the least and most per frame, and the smallest dt [s]."""
+        counts = self.series["substeps"] or [self.plan.last]
+        return {"substeps_range": [min(counts), max(counts)], "dt": frame_dt / max(counts)}
+
+    def capped_warning(self, first_frame: int, tolerance: float) -> str | None:
+        """Return one line naming the worst frame whose steps stopped at the iteration cap, or None."""
+        capped = self.series.get("capped", [])
+        if not any(capped):
+            return None
+        residual = self.series["residual"]
+        worst = max(range(len(capped)), key=lambda k: residual[k] if capped[k] else -1.0)
+        frames = sum(1 for count in capped if count)
+        return (
+            f"{sum(capped)} steps in {frames} frames stopped at the iteration cap before reaching solver.tolerance = "
+            f"{tolerance:g}; worst frame {first_frame + 1 + worst} (residual {residual[worst]:.3g}): raise "
+            "solver.max_iterations or use more solver.substeps"
+        )
 
     def collision_share(self) -> float:
         """Return the share of the step time spent in collision over the run [-]."""
@@ -431,16 +479,19 @@ class _Recording:
             bodies_x=self.bodies_x[:k], bodies_q=self.bodies_q[:k],
         )  # fmt: skip
 
-    def save(self, out: Path) -> Trajectory:
-        """Write trajectory.npz, then the checkpoint that continues it."""
+    def save(self, out: Path, solver: Solver) -> Trajectory:
+        """Write trajectory.npz, then the checkpoint that continues it (with what the solver carries over)."""
         trajectory = self.trajectory()
         write_trajectory(out / "trajectory.npz", trajectory)
-        write_checkpoint(out / CHECKPOINT, self.frame, self.state, self.resume_key)
+        memory = solver.memory(self.model) if hasattr(solver, "memory") else {}
+        write_checkpoint(out / CHECKPOINT, self.frame, self.state, self.resume_key, solver_memory=memory)
         return trajectory
 
-    def resume(self, out: Path) -> None:
+    def resume(self, out: Path, solver: Solver) -> None:
         """Continue from ``out/checkpoint.npz`` and the frames before it in ``out/trajectory.npz``."""
         saved = read_checkpoint(out / CHECKPOINT)
+        if hasattr(solver, "restore") and saved.solver_memory:
+            solver.restore(self.model, saved.solver_memory)
         if saved.scene_digest != scene_digest(self.resume_key):
             raise SceneError(f"{out / CHECKPOINT}: written for a different scene; only output.frames may change")
         if saved.frame >= len(self.t) - 1:
@@ -541,10 +592,16 @@ def _stop_signals():
 
 
 def _warm_up(sim: Simulation) -> float:
-    """Run one step on scratch buffers so that compiling (or loading) the kernels is timed apart."""
+    """Run one step on scratch buffers so that compiling (or loading) the kernels is timed apart.
+
+    What the solver carries from step to step is put back afterwards: the run starts as if it had not run.
+    """
     start = time.perf_counter()
     scratch = sim.state.copy()
-    sim.solver.step(sim.model, sim.state, scratch, sim.frame_dt / sim.substeps)
+    memory = sim.solver.memory(sim.model) if hasattr(sim.solver, "memory") else None
+    sim.solver.step(sim.model, sim.state, scratch, sim.frame_dt / sim.substeps.last)
+    if memory is not None:
+        sim.solver.restore(sim.model, memory)
     return time.perf_counter() - start
 
 
@@ -581,14 +638,13 @@ def _report(
         "frames": result.frames,
         "frames_requested": sim.frame_count,
         "resumed_from_frame": result.resumed_from,
-        "substeps": sim.substeps,
+        "substeps": scene.solver.substeps,
         "steps": result.steps,
-        "dt": sim.frame_dt / sim.substeps,
         "wall_seconds": result.wall_seconds,
         "compile_seconds": compile_seconds,
         "steps_per_second": result.steps_per_second,
         "simulated_seconds_per_wall_second": (
-            result.steps / sim.substeps * sim.frame_dt / result.wall_seconds if result.wall_seconds > 0 else 0.0
+            (result.frames - result.resumed_from) * sim.frame_dt / result.wall_seconds if result.wall_seconds > 0 else 0.0
         ),
         "warnings": result.warnings,
         "formats": ["npz", *[name for name in scene.output.formats if name != "npz"]],

@@ -16,9 +16,9 @@ SETTLED = 0.05  # J: kinetic energy below which a drape has come to rest
 
 
 # the classic scenes are tuned spring networks: the explicit and XPBD solvers run them all as such;
-# backward Euler, with the larger steps it is made for, the default scene and the moving-collider one
-# (a Newton solve per step makes the whole set too slow for the suite)
-OVERRIDES = {"implicit_euler": ["solver.substeps=4"]}
+# backward Euler and VBD, at their defaults, the default scene and the moving-collider one (a Newton solve
+# or tens of sweeps per step make the whole set too slow for the suite)
+OVERRIDES: dict[str, list[str]] = {}
 IMPLICIT_SCENES = {"sphere", "curtain"}
 SPRING_SCENES = {"sphere", "table", "round_table", "torus", "cylinder_torus", "flag", "curtain", "mesh", "hanging"}
 # the textile-lab scenes measure a real fabric's continuum: the physical solvers, each converged
@@ -166,7 +166,7 @@ CASES = [
     (name, solver)
     for name in sorted(CHECKS)
     for solver in TEXTILE_SOLVERS.get(name, DYNAMIC)
-    if solver != "implicit_euler" or name in IMPLICIT_SCENES or name in TEXTILE_SOLVERS
+    if solver not in ("implicit_euler", "vbd") or name in IMPLICIT_SCENES or name in TEXTILE_SOLVERS
 ]
 
 

@@ -40,11 +40,12 @@ FREE_FALL = {
     "symplectic_euler": free_fall_dynamic,
     "xpbd": free_fall_dynamic,
     "implicit_euler": free_fall_dynamic,
+    "vbd": free_fall_dynamic,
     "relaxation": free_fall_relaxation,
 }
 # xpbd and backward Euler take velocities from position differences, (x' - x) / dt, whose round-off
 # (eps |x| / dt per step) adds up to a few 1e-12 m over these 250 steps
-FREE_FALL_TOLERANCE = {"xpbd": 1e-10, "implicit_euler": 1e-10}
+FREE_FALL_TOLERANCE = {"xpbd": 1e-10, "implicit_euler": 1e-10, "vbd": 1e-10}
 
 
 def run_steps(model, solver, state, dt, steps):

@@ -17,15 +17,19 @@ from clothsim.run import build_simulation
 from clothsim.sim.material import STANDARD_GRAVITY
 from clothsim.sim.simulate import simulate
 from clothsim.sim.textile import chord_angle, measure_cantilever
+from clothsim.solvers import DEFAULT_SOLVER
 
+# the converging solvers at their defaults; xpbd is not converged at its defaults (benchmarks/ACCURACY.md), so
+# it is checked at the sweeps its statics need (~2 per cell): a test of those keys
 SOLVERS = {
-    "implicit_euler": {"name": "implicit_euler", "substeps": 1},
-    "xpbd": {"name": "xpbd", "substeps": 20, "iterations": 40},  # converged statics need ~2 sweeps per cell
+    "implicit_euler": {"name": "implicit_euler"},
+    "vbd": {"name": "vbd"},
+    "xpbd": {"name": "xpbd", "substeps": 20, "iterations": 40},
 }
 
 
 def hang(material: dict, *, gamma: float | None = None, length: float | None = None, cells: int = 16,
-         solver: str = "implicit_euler", seconds: float = 1.5):  # fmt: skip
+         solver: str = DEFAULT_SOLVER, seconds: float = 1.5):  # fmt: skip
     """Return the cantilever reading of a strip of ``cells`` cells of overhang, settled under damping.
 
     The overhang is ``length`` [m], or the one of elastica parameter ``gamma`` for ``material``'s density and bend.

@@ -25,8 +25,9 @@ def catenary_sag(length: float, span: float) -> float:
 
 @pytest.mark.parametrize(
     "solver",
-    [{"name": "implicit_euler", "substeps": 1}, {"name": "xpbd", "substeps": 20, "iterations": 40}],
-    ids=["implicit_euler", "xpbd"],
+    # the converging solvers at their defaults; xpbd at the sweeps it needs (a test of those keys)
+    [{"name": "implicit_euler"}, {"name": "vbd"}, {"name": "xpbd", "substeps": 20, "iterations": 40}],
+    ids=["implicit_euler", "vbd", "xpbd"],
 )
 def test_pinned_strip_hangs_as_a_catenary(solver):
     scene = validate_scene({

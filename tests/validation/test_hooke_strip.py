@@ -16,8 +16,9 @@ LENGTH, DENSITY, STRETCH, G = 1.0, 0.2, 200.0, 9.81
 
 @pytest.mark.parametrize(
     "solver",
-    [{"name": "implicit_euler", "substeps": 1}, {"name": "xpbd", "substeps": 20, "iterations": 40}],
-    ids=["implicit_euler", "xpbd"],
+    # the converging solvers at their defaults; xpbd at the sweeps it needs (a test of those keys)
+    [{"name": "implicit_euler"}, {"name": "vbd"}, {"name": "xpbd", "substeps": 20, "iterations": 40}],
+    ids=["implicit_euler", "vbd", "xpbd"],
 )
 def test_hanging_strip_stretches_as_hooke_says(solver):
     scene = validate_scene({

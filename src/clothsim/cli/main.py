@@ -115,7 +115,7 @@ def _check(args: argparse.Namespace) -> int:
     model = sim.model
     print(f"{scene.name}: ok ({model.particle_count} particles, {model.spring_count} springs, "
           f"{len(model.colliders)} colliders, solver {sim.solver.name})")  # fmt: skip
-    for warning in sim.solver.run_warnings(model, sim.frame_dt, sim.substeps):
+    for warning in sim.solver.run_warnings(model, sim.frame_dt, sim.substeps.last):
         print(f"warning: {warning}", file=sys.stderr)
     return EXIT_OK
 

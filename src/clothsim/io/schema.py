@@ -7,10 +7,21 @@ import difflib
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, field_validator, model_validator
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    PlainValidator,
+    WithJsonSchema,
+    field_validator,
+    model_validator,
+)
 
 from clothsim.geometry.stencil import NEIGHBOURHOODS
 from clothsim.io.fabrics import preset_names
+from clothsim.sim.residual import DEFAULT_TOLERANCE
 from clothsim.solvers import DEFAULT_SOLVER, SOLVERS
 
 
@@ -33,6 +44,18 @@ def _integer(value):
     return value
 
 
+def _auto_or_count(value):
+    """``"auto"`` or a whole number >= 1 (one error message, not one per union member)."""
+    if value == "auto" or (isinstance(value, int) and not isinstance(value, bool) and value >= 1):
+        return value
+    raise ValueError('must be "auto" or an integer >= 1')
+
+
+AutoCount = Annotated[
+    Literal["auto"] | int,
+    PlainValidator(_auto_or_count),
+    WithJsonSchema({"anyOf": [{"const": "auto"}, {"type": "integer", "minimum": 1}]}),
+]
 Positive = Annotated[float, Field(gt=0)]
 Vec3 = Annotated[tuple[float, float, float], BeforeValidator(_as_tuple)]
 Positive3 = Annotated[tuple[Positive, Positive, Positive], BeforeValidator(_as_tuple)]
@@ -141,11 +164,24 @@ class MaterialSection(Section):
 
 class SolverSection(Section):
     name: str = Field(DEFAULT_SOLVER, description=f"Solver: {', '.join(SOLVERS)}")
-    substeps: int = Field(40, ge=1, description="Steps per frame")
-    iterations: int = Field(1, ge=1, description="xpbd only: Gauss-Seidel sweeps per step")
-    newton_iterations: int = Field(30, ge=1, description="implicit_euler only: most Newton iterations per step")
+    substeps: AutoCount = Field(
+        "auto",
+        description="Steps per frame; auto: chosen each frame from the solver's stability limit and from accuracy "
+        "(no particle moves more than half an edge per step); relaxation: 40",
+    )
+    iterations: AutoCount = Field(
+        "auto",
+        description="xpbd, vbd: sweeps per step; implicit_euler: Newton iterations per step; auto: until the "
+        "residual is below solver.tolerance, at most solver.max_iterations",
+    )
+    max_iterations: Annotated[int, Field(ge=1)] | None = Field(
+        None, description="Most sweeps (Newton iterations) per step when iterations = auto; default: the solver's own"
+    )
     tolerance: float = Field(
-        1e-5, gt=0, description="implicit_euler only: Newton stops at |gradient| below this fraction of the weight [-]"
+        DEFAULT_TOLERANCE,
+        gt=0,
+        description="xpbd, vbd, implicit_euler: a step has converged when the incremental potential's gradient is "
+        "below this fraction of the cloth's weight [-]",
     )
     gravity_step: float = Field(0.0002, gt=0, description="relaxation only: fall per step [m/step]")
     small_amount: float = Field(0.004, gt=0, description="relaxation only: move per unit strain [m/step]")

@@ -1,6 +1,6 @@
 """The frame loop every consumer (writers, previews, metrics) iterates."""
 
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import Protocol
 
 from clothsim.sim.model import Model
@@ -21,24 +21,29 @@ def simulate(
     solver: Stepper,
     *,
     frame_dt: float,
-    substeps: int,
+    substeps: int | Callable[[State], int],
     frame_count: int,
     first_frame: int = 0,
 ) -> Iterator[State]:
     """Yield the State after each of ``frame_count`` frames of ``substeps`` steps of ``frame_dt / substeps`` [s].
+
+    ``substeps`` is a count, or a function of the state at a frame's start that returns that frame's count
+    (``clothsim.sim.steps.StepPlan``).
 
     Two buffers are swapped after every step, as in the original algorithm; ``state`` is not modified.
     Each yielded State is a snapshot the caller may keep. ``state`` is the state after
     ``first_frame`` frames: frame k ends at exactly ``t0 + k frame_dt`` with the same ``t0``, so a
     run resumed from a saved frame repeats the uninterrupted one bit for bit.
     """
-    if substeps < 1 or frame_count < 0 or first_frame < 0 or not frame_dt > 0.0:
+    fixed = not callable(substeps)
+    if (fixed and substeps < 1) or frame_count < 0 or first_frame < 0 or not frame_dt > 0.0:
         raise ValueError("simulate needs substeps >= 1, frame_count >= 0, first_frame >= 0 and frame_dt > 0 [s]")
-    dt = frame_dt / substeps
     origin = state.t - first_frame * frame_dt
     current, spare = state.copy(), state.copy()
     for frame in range(first_frame + 1, first_frame + frame_count + 1):
-        for _ in range(substeps):
+        steps = substeps if fixed else substeps(current)
+        dt = frame_dt / steps
+        for _ in range(steps):
             solver.step(model, current, spare, dt)
             current, spare = spare, current
         current.t = origin + frame * frame_dt  # no drift from summing dt

@@ -7,12 +7,13 @@ from clothsim.solvers.base import Solver
 from clothsim.solvers.implicit_euler import SolverImplicitEuler
 from clothsim.solvers.relaxation import SolverRelaxation
 from clothsim.solvers.symplectic_euler import SolverSymplecticEuler
+from clothsim.solvers.vbd import SolverVBD
 from clothsim.solvers.xpbd import SolverXPBD
 
 SOLVERS: dict[str, type] = {
-    cls.name: cls for cls in (SolverRelaxation, SolverSymplecticEuler, SolverXPBD, SolverImplicitEuler)
+    cls.name: cls for cls in (SolverRelaxation, SolverSymplecticEuler, SolverXPBD, SolverImplicitEuler, SolverVBD)
 }
-DEFAULT_SOLVER = "xpbd"
+DEFAULT_SOLVER = "implicit_euler"
 
 
 def make_solver(name: str, **params: Any) -> Solver:

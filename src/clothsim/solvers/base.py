@@ -18,6 +18,12 @@ Rules for writing a new solver:
 7. A ``collisions`` attribute holds a ``clothsim.sim.collision.CollisionPass``, applied at the end of
    every step: it moves the rigid bodies and resolves them, the cloth against them, and the cloth
    against itself, the same way for every solver.
+8. ``min_substeps`` (class attribute): the least steps a frame ``solver.substeps = "auto"`` takes
+   (``clothsim.sim.steps``); every dynamic solver also has ``stable_time_step(model) -> float`` [s]
+   (inf where it has no limit), which the automatic steps respect.
+9. An iterative solver (a step that sweeps or iterates to a tolerance) has ``iterations`` (None: auto),
+   ``tolerance`` and ``max_iterations``, stops on ``clothsim.sim.residual.potential_residual`` (one
+   definition for all), and reports through ``convergence(model)`` (a ``ConvergenceTally``'s ``take``).
 """
 
 from typing import ClassVar, Protocol
@@ -30,6 +36,7 @@ class Solver(Stepper, Protocol):
     name: ClassVar[str]
     dynamic: ClassVar[bool]
     default_model: ClassVar[str]
+    min_substeps: ClassVar[int]
 
     def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
         """Return one message per reason a run of ``substeps`` steps per ``frame_dt`` [s] may be unstable."""

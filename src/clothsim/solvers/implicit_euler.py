@@ -1,5 +1,6 @@
 """Backward (implicit) Euler: Newton on the incremental potential, conjugate gradients on the block sparse Hessian."""
 
+import math
 from dataclasses import dataclass, field
 from typing import ClassVar
 
@@ -13,6 +14,7 @@ from clothsim.sim.elastic import elastic_energy, elastic_forces
 from clothsim.sim.forces import external_force
 from clothsim.sim.hessian import assemble, block_multiply, block_pattern, to_scipy
 from clothsim.sim.model import Model
+from clothsim.sim.residual import DEFAULT_TOLERANCE, ConvergenceTally, check_convergence_settings, weight_norm
 from clothsim.sim.state import State, update_collider_poses
 
 
@@ -35,17 +37,19 @@ class SolverImplicitEuler:
     it, and Coulomb friction applied relative to the collider surface (contacts are resolved after the
     elastic solve rather than inside it).
 
-    Convergence: the membrane Hessian is Gauss-Newton plus the tensile part of the geometric term, so
-    Newton converges linearly where the cloth is in compression; stiff, light fabrics need the most
-    iterations (the default 30 holds every measured fabric's cantilever within 3 %:
-    tests/validation/test_cantilever.py). ``residual`` reports how far each step got.
+    Convergence: Newton stops when ``|grad Phi| / |M g|`` (``clothsim.sim.residual``, the measure every
+    iterative solver shares) falls below ``tolerance``, or after ``iterations`` (auto: at most
+    ``max_iterations``). The membrane Hessian is Gauss-Newton plus the tensile part of the geometric term,
+    so Newton converges linearly where the cloth is in compression; stiff, light fabrics need the most
+    iterations. ``residual`` reports how far each step got.
 
     Stability: unconditionally stable (Phi has a minimiser for every dt); backward Euler damps the
     highest modes numerically, more the larger dt. dt = 1/60 s is fine for the stiffest measured fabric.
 
     Attributes:
-        newton_iterations: Most Newton iterations per step.
+        iterations: Newton iterations per step, or None (auto): until ``tolerance``, at most ``max_iterations``.
         tolerance: Newton stops when ``|grad Phi|`` falls below this fraction of ``|M g|`` [-].
+        max_iterations: Most Newton iterations per step in auto mode.
         cg_iterations: Most conjugate-gradient iterations per Newton iteration.
         cg_tolerance: CG stops at this relative residual [-].
     """
@@ -53,13 +57,19 @@ class SolverImplicitEuler:
     name: ClassVar[str] = "implicit_euler"
     dynamic: ClassVar[bool] = True
     default_model: ClassVar[str] = "continuum"
+    min_substeps: ClassVar[int] = 4  # the least steps a frame with solver.substeps = "auto" (sim/steps.py)
 
-    newton_iterations: int = 30
-    tolerance: float = 1e-5
+    iterations: int | None = None
+    tolerance: float = DEFAULT_TOLERANCE
+    max_iterations: int = 30
     cg_iterations: int = 100
     cg_tolerance: float = 1e-4
+    tally: ConvergenceTally = field(default_factory=ConvergenceTally, init=False, repr=False, compare=False)
     _workspace: dict = field(default_factory=dict, init=False, repr=False, compare=False)
     collisions: CollisionPass = field(default_factory=CollisionPass, init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        check_convergence_settings(self.name, self.iterations, self.tolerance, self.max_iterations)
 
     def step(self, model: Model, state_in: State, state_out: State, dt: float) -> None:
         work = self._workspace_for(model)
@@ -77,11 +87,12 @@ class SolverImplicitEuler:
         x += state_in.x
         scale = work["weight"]
         potential = self._potential(model, x, x_hat, inertia)
-        for _ in range(self.newton_iterations + 1):
+        cap = self.iterations or self.max_iterations
+        for newton in range(cap + 1):
             elastic_forces(model, x, work["force"])
             _gradient(x, x_hat, inertia, work["force"], model.inv_mass, gradient)
-            residual = np.linalg.norm(gradient) / scale
-            if residual < self.tolerance or _ == self.newton_iterations:
+            residual = np.linalg.norm(gradient) / scale  # = clothsim.sim.residual.potential_residual
+            if newton == cap or (self.iterations is None and residual < self.tolerance):
                 break
             pattern = work["pattern"]
             assemble(model, pattern, x, work["values"])
@@ -109,6 +120,7 @@ class SolverImplicitEuler:
             x[:] = trial
             potential = candidate
         work["last_residual"] = float(residual)
+        self.tally.add(float(residual), newton, capped=self.iterations is None and residual >= self.tolerance)
         _finish(state_in.x, x, state_out.v, model.inv_mass, dt, model.collider_kind, model.collider_params,
                 model.collider_data, state_in.collider_pose, state_out.collider_pose, model.collider_thickness,
                 model.collider_friction)  # fmt: skip
@@ -117,6 +129,14 @@ class SolverImplicitEuler:
     def residual(self, model: Model) -> float:
         """Return the last step's relative Newton residual ``|grad Phi| / |M g|`` [-] before contact."""
         return self._workspace_for(model)["last_residual"]
+
+    def convergence(self, model: Model) -> dict:
+        """Return the worst residual, mean Newton iterations and steps at the cap since the last call."""
+        return self.tally.take()
+
+    def stable_time_step(self, model: Model) -> float:
+        """Backward Euler is unconditionally stable: no limit [s]."""
+        return math.inf
 
     def run_warnings(self, model: Model, frame_dt: float, substeps: int) -> list[str]:
         """Backward Euler has no stability limit on dt; it warns about nothing."""
@@ -136,7 +156,7 @@ class SolverImplicitEuler:
             work.update(model=model, pattern=pattern, values=np.zeros((pattern.block_count, 3, 3)),
                         block_inverse=np.zeros((model.particle_count, 3, 3)), free=model.inv_mass > 0.0,
                         last_residual=0.0, direct=False, inertia=np.zeros(model.particle_count),
-                        weight=_weight_norm(model), **{name: np.zeros(shape) for name in
+                        weight=weight_norm(model), **{name: np.zeros(shape) for name in
                         ("x_hat", "gradient", "direction", "force", "trial", "r", "z", "p", "q")})  # fmt: skip
         return work
 
@@ -159,12 +179,6 @@ def _predict(x, v, x_hat, inv_mass, gravity, triangles, vertex_triangle_offset, 
         x_hat[p, 0] = x[p, 0] + (dt * v[p, 0] + dt * dt * (gravity[0] + w * fx)) * damp
         x_hat[p, 1] = x[p, 1] + (dt * v[p, 1] + dt * dt * (gravity[1] + w * fy)) * damp
         x_hat[p, 2] = x[p, 2] + (dt * v[p, 2] + dt * dt * (gravity[2] + w * fz)) * damp
-
-
-def _weight_norm(model: Model) -> float:
-    """Return ``|M g|`` over the free particles [N], the scale of the Newton residual (1 N without gravity)."""
-    free = model.inv_mass > 0.0
-    return float(np.linalg.norm(model.mass[free]) * np.linalg.norm(model.gravity)) or 1.0
 
 
 @njit(cache=True)

@@ -41,6 +41,7 @@ class SolverRelaxation:
     small_amount: float = 0.004
     name: ClassVar[str] = "relaxation"
     dynamic: ClassVar[bool] = False
+    min_substeps: ClassVar[int] = 40  # steps a frame with solver.substeps = "auto": the original's
     default_model: ClassVar[str] = "springs"
     collisions: CollisionPass = field(default_factory=CollisionPass, init=False, repr=False, compare=False)
     _workspace: dict = field(default_factory=dict, init=False, repr=False, compare=False)

@@ -40,6 +40,7 @@ class SolverSymplecticEuler:
     name: ClassVar[str] = "symplectic_euler"
     dynamic: ClassVar[bool] = True
     default_model: ClassVar[str] = "springs"
+    min_substeps: ClassVar[int] = 1  # the least steps a frame with solver.substeps = "auto" (sim/steps.py)
 
     collisions: CollisionPass = field(default_factory=CollisionPass, init=False, repr=False, compare=False)
 
