@@ -29,7 +29,8 @@ def test_resume_extends_a_run_bit_for_bit(tmp_path):
     run_scene(scene(50), tmp_path / "whole")
     run_scene(scene(20), tmp_path / "parts")
     result = run_scene(scene(50), tmp_path / "parts", resume=True)
-    assert result.frames == 50 and result.steps == 30 * 40
+    per_frame = json.loads((tmp_path / "whole" / "run.json").read_text())["per_frame"]["substeps"]
+    assert result.frames == 50 and result.steps == sum(per_frame[20:])  # the automatic steps chosen again
     whole = (tmp_path / "whole" / "trajectory.npz").read_bytes()
     assert (tmp_path / "parts" / "trajectory.npz").read_bytes() == whole
     report = json.loads((tmp_path / "parts" / "run.json").read_text())

@@ -211,7 +211,7 @@ def run_scene(
     recording = _Recording(sim, scene)
     metrics = _FrameMetrics(model, solver, sim.substeps)
     if resume:
-        recording.resume(out, solver)
+        recording.resume(out)
     compile_seconds = _warm_up(sim)
     metrics.start()
 
@@ -238,7 +238,7 @@ def run_scene(
                     bar.set_postfix_str(f"{rate:,.0f} steps/s", refresh=False)
                     bar.update(1)
                 if checkpoint_every and frame % checkpoint_every == 0 and frame < sim.frame_count:
-                    recording.save(out, solver)
+                    recording.save(out)
                 if stop.signal_number is not None:
                     message = f"interrupted after frame {frame}; continue with --resume"
                     status, failure = "interrupted", Interrupted(message, stop.signal_number)
@@ -255,7 +255,7 @@ def run_scene(
         warnings.append(capped)
         log(f"warning: {capped}")
 
-    trajectory = recording.save(out, solver)
+    trajectory = recording.save(out)
     if status == "completed":
         shapes = shapes_of(model.colliders, [c.type for c in scene.colliders], model.bodies,
                            [b.type for b in scene.bodies])  # fmt: skip
@@ -479,19 +479,16 @@ class _Recording:
             bodies_x=self.bodies_x[:k], bodies_q=self.bodies_q[:k],
         )  # fmt: skip
 
-    def save(self, out: Path, solver: Solver) -> Trajectory:
-        """Write trajectory.npz, then the checkpoint that continues it (with what the solver carries over)."""
+    def save(self, out: Path) -> Trajectory:
+        """Write trajectory.npz, then the checkpoint that continues it."""
         trajectory = self.trajectory()
         write_trajectory(out / "trajectory.npz", trajectory)
-        memory = solver.memory(self.model) if hasattr(solver, "memory") else {}
-        write_checkpoint(out / CHECKPOINT, self.frame, self.state, self.resume_key, solver_memory=memory)
+        write_checkpoint(out / CHECKPOINT, self.frame, self.state, self.resume_key)
         return trajectory
 
-    def resume(self, out: Path, solver: Solver) -> None:
+    def resume(self, out: Path) -> None:
         """Continue from ``out/checkpoint.npz`` and the frames before it in ``out/trajectory.npz``."""
         saved = read_checkpoint(out / CHECKPOINT)
-        if hasattr(solver, "restore") and saved.solver_memory:
-            solver.restore(self.model, saved.solver_memory)
         if saved.scene_digest != scene_digest(self.resume_key):
             raise SceneError(f"{out / CHECKPOINT}: written for a different scene; only output.frames may change")
         if saved.frame >= len(self.t) - 1:
@@ -592,16 +589,10 @@ def _stop_signals():
 
 
 def _warm_up(sim: Simulation) -> float:
-    """Run one step on scratch buffers so that compiling (or loading) the kernels is timed apart.
-
-    What the solver carries from step to step is put back afterwards: the run starts as if it had not run.
-    """
+    """Run one step on scratch buffers so that compiling (or loading) the kernels is timed apart."""
     start = time.perf_counter()
     scratch = sim.state.copy()
-    memory = sim.solver.memory(sim.model) if hasattr(sim.solver, "memory") else None
     sim.solver.step(sim.model, sim.state, scratch, sim.frame_dt / sim.substeps.last)
-    if memory is not None:
-        sim.solver.restore(sim.model, memory)
     return time.perf_counter() - start
 
 

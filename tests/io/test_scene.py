@@ -38,7 +38,7 @@ def test_defaults_fill_a_minimal_file_and_the_name_comes_from_the_file(tmp_path)
     scene = load_scene(write(tmp_path, "[cloth]\nresolution = [4, 5]\n"))
     assert scene.name == "my_scene"
     assert scene.gravity == (0.0, 0.0, -9.81)
-    assert scene.cloth.resolution == (4, 5) and scene.solver.name == "xpbd"
+    assert scene.cloth.resolution == (4, 5) and scene.solver.name == "implicit_euler"
 
 
 def test_resolved_toml_round_trips():

@@ -15,10 +15,11 @@ THICKNESS = 0.002  # m, the scenes' contact offset
 SETTLED = 0.05  # J: kinetic energy below which a drape has come to rest
 
 
-# the classic scenes are tuned spring networks: the explicit and XPBD solvers run them all as such;
-# backward Euler and VBD, at their defaults, the default scene and the moving-collider one (a Newton solve
-# or tens of sweeps per step make the whole set too slow for the suite)
-OVERRIDES: dict[str, list[str]] = {}
+# the classic scenes are tuned spring networks: the explicit and XPBD solvers run them all as such, XPBD at
+# the small steps they were tuned at (its defaults sweep 8x as much: too slow for the whole set); backward
+# Euler, at its defaults, the default scene and the moving-collider one (a Newton solve per step makes the
+# whole set too slow for the suite). vbd runs the scenes at its defaults in test_default_steps.py.
+OVERRIDES = {"xpbd": ["solver.substeps=40", "solver.iterations=1"]}
 IMPLICIT_SCENES = {"sphere", "curtain"}
 SPRING_SCENES = {"sphere", "table", "round_table", "torus", "cylinder_torus", "flag", "curtain", "mesh", "hanging"}
 # the textile-lab scenes measure a real fabric's continuum: the physical solvers, each converged
@@ -166,7 +167,7 @@ CASES = [
     (name, solver)
     for name in sorted(CHECKS)
     for solver in TEXTILE_SOLVERS.get(name, DYNAMIC)
-    if solver not in ("implicit_euler", "vbd") or name in IMPLICIT_SCENES or name in TEXTILE_SOLVERS
+    if solver != "vbd" and (solver != "implicit_euler" or name in IMPLICIT_SCENES or name in TEXTILE_SOLVERS)
 ]
 
 

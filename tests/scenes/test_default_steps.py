@@ -2,10 +2,10 @@
 
 The explicit solver is the one a too coarse step blows up (a fixed 40 steps a frame stopped the default scene
 at 128 x 128 and ``table`` with exit 3): every scene runs with it at 1x, 2x and 4x its cloth resolution
-through its first frames, where the finer cloth's stability limit binds from the first step. The scene's own
-solver, at its defaults, runs at 1x and 2x (xpbd, vbd and implicit_euler are unconditionally stable; a Newton
-solve per step at 4x would take minutes). Frames are few to keep the suite fast; the full runs are in
-test_builtin_scenes.py.
+through its first frames, where the finer cloth's stability limit binds from the first step. The scenes
+that name another solver run with it, and the default scene with each iterative solver, at their defaults
+at 1x and 2x (xpbd, vbd and implicit_euler are unconditionally stable; a Newton solve per step at 4x would
+take minutes). Frames are few to keep the suite fast; the full runs are in test_builtin_scenes.py.
 """
 
 import numpy as np
@@ -39,10 +39,16 @@ def run_frames(name: str, overrides: list[str], frames: int) -> None:
 @pytest.mark.parametrize("factor", [1, 2, 4])
 @pytest.mark.parametrize("name", SCENES)
 def test_explicit_steps_follow_the_resolution(name, factor):
-    run_frames(name, ["solver.name=symplectic_euler", *finer(name, factor)], frames=3)
+    run_frames(name, ["solver.name=symplectic_euler", "solver.substeps='auto'", *finer(name, factor)], frames=3)
 
 
 @pytest.mark.parametrize("factor", [1, 2])
 @pytest.mark.parametrize("name", [name for name in SCENES if load_scene(name).solver.name != "symplectic_euler"])
-def test_each_scene_runs_with_its_own_solver_at_its_defaults(name, factor):
+def test_each_scene_runs_with_its_own_solver(name, factor):
     run_frames(name, finer(name, factor), frames=2)
+
+
+@pytest.mark.parametrize("factor", [1, 2])
+@pytest.mark.parametrize("solver", ["implicit_euler", "vbd", "xpbd"])
+def test_the_default_scene_runs_with_each_iterative_solver_at_its_defaults(solver, factor):
+    run_frames("sphere", [f"solver.name={solver}", *finer("sphere", factor)], frames=2)

@@ -17,4 +17,4 @@ def substeps(n: int) -> int:
 
 
 def make(scene: Scene, dt: float) -> Simulation:
-    return Simulation(scene, dt, "xpbd")
+    return Simulation(scene, dt, "xpbd", iterations=1)

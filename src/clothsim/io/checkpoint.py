@@ -20,13 +20,11 @@ class Checkpoint:
         frame: Frames completed.
         state: The state after that frame, bit for bit.
         scene_digest: SHA-256 of the resolved scene text the run was started with.
-        solver_memory: What the solver carries from step to step (xpbd's multipliers), by name.
     """
 
     frame: int
     state: State
     scene_digest: str
-    solver_memory: dict[str, np.ndarray]
 
 
 def scene_digest(scene_text: str) -> str:
@@ -37,13 +35,8 @@ def scene_digest(scene_text: str) -> str:
 BODY_FIELDS = ("bodies_x", "bodies_q", "bodies_v", "bodies_w", "body_pose")
 
 
-SOLVER_PREFIX = "solver_"
-
-
-def write_checkpoint(
-    path: str | Path, frame: int, state: State, scene_text: str, *, solver_memory: dict[str, np.ndarray]
-) -> None:
-    """Write the state after ``frame`` frames, and the solver's memory at that point, atomically."""
+def write_checkpoint(path: str | Path, frame: int, state: State, scene_text: str) -> None:
+    """Write the state after ``frame`` frames atomically."""
     write_npz(
         path,
         frame=np.array(frame),
@@ -54,7 +47,6 @@ def write_checkpoint(
         **{name: getattr(state, name) for name in BODY_FIELDS},
         scene_digest=np.array(scene_digest(scene_text)),
         version=np.array(__version__),
-        **{SOLVER_PREFIX + name: value for name, value in solver_memory.items()},
     )
 
 
@@ -69,9 +61,7 @@ def read_checkpoint(path: str | Path) -> Checkpoint:
             pose = data["collider_pose"].copy()
             bodies = {name: data[name].copy() for name in BODY_FIELDS if name in data}  # none before rigid bodies
             state = State(x=data["x"].copy(), v=data["v"].copy(), t=float(data["t"]), collider_pose=pose, **bodies)
-            memory = {key[len(SOLVER_PREFIX):]: data[key].copy() for key in data.files if key.startswith(SOLVER_PREFIX)}
-            return Checkpoint(frame=int(data["frame"]), state=state, scene_digest=str(data["scene_digest"]),
-                              solver_memory=memory)  # fmt: skip
+            return Checkpoint(frame=int(data["frame"]), state=state, scene_digest=str(data["scene_digest"]))
     except FileNotFoundError:
         raise SceneError(f"{path}: no checkpoint to resume from (run without --resume to start over)") from None
     except (OSError, KeyError, ValueError) as error:
