@@ -37,6 +37,7 @@ bench: $(BIN)/clothsim system
 	$(BIN)/python benchmarks/outputs.py
 	$(BIN)/python benchmarks/continuum.py
 	$(BIN)/python benchmarks/collision.py
+	$(BIN)/python benchmarks/bookkeeping.py
 
 # clothsim against Warp, Newton, Taichi, pypbd and NumPy on one scene (their own environment): benchmarks/RESULTS.md
 peers: $(BIN)/clothsim

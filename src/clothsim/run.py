@@ -635,7 +635,9 @@ def _report(
         "compile_seconds": compile_seconds,
         "steps_per_second": result.steps_per_second,
         "simulated_seconds_per_wall_second": (
-            (result.frames - result.resumed_from) * sim.frame_dt / result.wall_seconds if result.wall_seconds > 0 else 0.0
+            (result.frames - result.resumed_from) * sim.frame_dt / result.wall_seconds
+            if result.wall_seconds > 0
+            else 0.0
         ),
         "warnings": result.warnings,
         "formats": ["npz", *[name for name in scene.output.formats if name != "npz"]],

@@ -1,6 +1,7 @@
 """Divergence checks run after every frame: non-finite values, runaway kinetic energy and speed, runaway stretch."""
 
 import numpy as np
+from numba import njit, prange
 
 from clothsim.sim.model import Model
 from clothsim.sim.state import State
@@ -33,12 +34,10 @@ def diagnose(model: Model, state: State) -> str | None:
                 f"particle {int(np.argmax(speed_squared))} is the fastest"
             )
     if model.spring_count:
-        d = state.x[model.springs[:, 1]] - state.x[model.springs[:, 0]]
-        strain = np.sqrt(np.einsum("ij,ij->i", d, d)) / model.rest_length - 1.0
-        spring = int(np.argmax(strain))
-        if strain[spring] > RUNAWAY_STRAIN:
+        strain, spring = _largest_strain(state.x, model.springs, model.rest_length)
+        if strain > RUNAWAY_STRAIN:
             return (
-                f"particle {int(model.springs[spring, 0])} is stretched {strain[spring]:.3g} times its rest "
+                f"particle {int(model.springs[spring, 0])} is stretched {strain:.3g} times its rest "
                 f"length from particle {int(model.springs[spring, 1])} (> {RUNAWAY_STRAIN:g})"
             )
     return None
@@ -46,7 +45,23 @@ def diagnose(model: Model, state: State) -> str | None:
 
 def largest_edge_strain(x: np.ndarray, edges: np.ndarray, rest_length: np.ndarray) -> float:
     """Return the largest ``|L / L0 - 1|`` over the mesh edges (p, q) [-]: the strain gauge of every model."""
-    if len(edges) == 0:
-        return 0.0
-    d = x[edges[:, 1]] - x[edges[:, 0]]
-    return float(np.max(np.abs(np.sqrt(np.einsum("ij,ij->i", d, d)) / rest_length - 1.0)))
+    return _largest_strain(x, edges, rest_length)[0] if len(edges) else 0.0
+
+
+@njit(cache=True, parallel=True)
+def _largest_strain(x, pairs, rest_length):
+    """Return the largest ``|L / L0 - 1|`` over the pairs (p, q) and its pair; per frame, without allocating
+    per pair (NumPy's gathers cost 14 ms a frame at 128 x 128)."""
+    chunks = 64
+    best = np.zeros(chunks)
+    where = np.zeros(chunks, dtype=np.int64)
+    size = (pairs.shape[0] + chunks - 1) // chunks
+    for chunk in prange(chunks):
+        for s in range(chunk * size, min((chunk + 1) * size, pairs.shape[0])):
+            p, q = pairs[s, 0], pairs[s, 1]
+            dx, dy, dz = x[q, 0] - x[p, 0], x[q, 1] - x[p, 1], x[q, 2] - x[p, 2]
+            strain = abs(np.sqrt(dx * dx + dy * dy + dz * dz) / rest_length[s] - 1.0)
+            if strain > best[chunk]:
+                best[chunk], where[chunk] = strain, s
+    k = np.argmax(best)
+    return best[k], where[k]

@@ -138,7 +138,7 @@ def _assemble_kernel(
             )
             e0, e1, e2 = green_strain(f0x, f0y, f0z, f1x, f1y, f1z)
             s11, s22, s12 = membrane_stress(e0, e1, e2, membrane_matrix)
-            p11, p22, p12 = _tensile_part(s11, s22, s12)
+            p11, p22, p12 = tensile_part(s11, s22, s12)
             # strain gradients per corner, component and axis, and the rows of d F / d x, in scratch
             for corner in range(3):
                 d0, d1 = corner_row(dm_inv[t], corner)
@@ -175,7 +175,7 @@ def _assemble_kernel(
 
 
 @njit(cache=True, inline="always")
-def _tensile_part(s11, s22, s12):
+def tensile_part(s11, s22, s12):
     """Return the positive semi-definite part of the symmetric 2 x 2 stress [[s11, s12], [s12, s22]]."""
     mean = 0.5 * (s11 + s22)
     radius = np.sqrt(0.25 * (s11 - s22) ** 2 + s12 * s12)

@@ -64,14 +64,26 @@ def _imbalance_squared(x, x_hat, inertia, force, inv_mass):
 
 
 class ConvergenceTally:
-    """What an iterative solver's steps did since the last ``take()``: worst residual, sweeps, steps at the cap."""
+    """What an iterative solver's steps did since the last ``take()``: worst residual, sweeps, steps at the cap.
+
+    A solver with a fixed sweep count measures the residual (one elastic force evaluation, as much as a
+    sweep) only on the first step after each ``take()``, i.e. once a frame (``first``), and adds None for
+    the others.
+    """
 
     def __init__(self) -> None:
         self.residual, self.sweeps, self.steps, self.capped = 0.0, 0, 0, 0
 
-    def add(self, residual: float, sweeps: int, capped: bool) -> None:
-        """Record one step that ended at ``residual`` [-] after ``sweeps`` sweeps, ``capped`` if it hit the cap."""
-        self.residual = max(self.residual, residual)
+    @property
+    def first(self) -> bool:
+        """True before the first step since the last ``take()``."""
+        return self.steps == 0
+
+    def add(self, residual: float | None, sweeps: int, capped: bool) -> None:
+        """Record one step that ended at ``residual`` [-] (None: not measured) after ``sweeps`` sweeps,
+        ``capped`` if it hit the cap."""
+        if residual is not None:
+            self.residual = max(self.residual, residual)
         self.sweeps += sweeps
         self.steps += 1
         self.capped += int(capped)

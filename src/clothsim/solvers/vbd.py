@@ -12,7 +12,7 @@ from clothsim.sim.collision import CollisionPass
 from clothsim.sim.contacts import resolve_contact
 from clothsim.sim.elastic import corner_row
 from clothsim.sim.forces import external_force
-from clothsim.sim.hessian import _tensile_part
+from clothsim.sim.hessian import tensile_part
 from clothsim.sim.membrane import deformation_gradient, green_strain, membrane_stress, strain_gradient_row
 from clothsim.sim.model import Model
 from clothsim.sim.residual import (
@@ -61,8 +61,8 @@ class SolverVBD:
     |M g|``, the measure xpbd and implicit_euler share) is below ``tolerance``, at most ``max_iterations``
     sweeps; a residual costs about one sweep, so it is evaluated after 1 and 2 sweeps and then where the
     rate between the last two evaluations predicts the tolerance (``_next_check``). A fixed
-    ``iterations`` sweeps that many and evaluates the residual once, to report it. Each step is recorded
-    in a ``ConvergenceTally`` (``convergence``). One step at tolerance 1e-8 lands within 2e-11 m (continuum
+    ``iterations`` sweeps that many and evaluates the residual once a frame, to report it. Each step is
+    recorded in a ``ConvergenceTally`` (``convergence``). One step at tolerance 1e-8 lands within 2e-11 m (continuum
     grid) and 4e-11 m (springs grid) of implicit_euler's at 1e-10 (tests/solvers/test_vbd.py), after
     474 and 308 sweeps on those 8 x 7 grids at dt = 1/60 s. Vertex Gauss-Seidel converges slowly where
     a stiff membrane carries soft bending: the low, bending modes couple across the whole strip while
@@ -120,7 +120,8 @@ class SolverVBD:
         if self.iterations is not None:
             sweep(*arguments, self.iterations)
             sweeps = self.iterations
-            residual = potential_residual(model, x, x_hat, inertia, force, weight)
+            # a fixed count measures its residual once a frame (ConvergenceTally)
+            residual = potential_residual(model, x, x_hat, inertia, force, weight) if work["tally"].first else None
             capped = False
         else:
             sweeps, cap, residual, earlier, earlier_residual = 0, self.max_iterations, math.inf, 0, math.inf
@@ -133,7 +134,8 @@ class SolverVBD:
                 if residual < self.tolerance or sweeps >= cap:
                     break
             capped = residual >= self.tolerance
-        work["last_residual"] = residual
+        if residual is not None:
+            work["last_residual"] = residual
         work["tally"].add(residual, sweeps, capped)
         _finish(state_in.x, x, state_out.v, model.inv_mass, dt, model.collider_kind, model.collider_params,
                 model.collider_data, state_in.collider_pose, state_out.collider_pose, model.collider_thickness,
@@ -334,7 +336,7 @@ def _vertex_system(
             u2x = c[2, 0] * g0x + c[2, 1] * g1x + c[2, 2] * g2x
             u2y = c[2, 0] * g0y + c[2, 1] * g1y + c[2, 2] * g2y
             u2z = c[2, 0] * g0z + c[2, 1] * g1z + c[2, 2] * g2z
-            p11, p22, p12 = _tensile_part(s11, s22, s12)
+            p11, p22, p12 = tensile_part(s11, s22, s12)
             geometric = p11 * d0 * d0 + p22 * d1 * d1 + 2.0 * p12 * d0 * d1
             h00 += area * (g0x * u0x + g1x * u1x + g2x * u2x + geometric)
             h11 += area * (g0y * u0y + g1y * u1y + g2y * u2y + geometric)

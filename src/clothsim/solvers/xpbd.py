@@ -54,7 +54,7 @@ class SolverXPBD:
     but diverged to NaN at 16 sweeps or fewer, and at 4 substeps with any count (measured, not kept).
     With ``iterations`` auto the sweeps stop at ``tolerance`` or at ``max_iterations`` (capped: the run
     warns); a stall test (stop once a check gains less than 10 %) stopped the denim cantilever after 2
-    sweeps at 0.27 of its bending length, so there is none. For converged answers use vbd.
+    sweeps at 0.27 of its bending length, so there is none. For converged answers use implicit_euler.
 
     Stability: unconditionally stable for the elastic terms (a constraint cannot overshoot); stiff
     materials need enough sweeps to converge, not to stay bounded. Free fall is exact:
@@ -98,16 +98,19 @@ class SolverXPBD:
         for name in ("spring_lambda", "triangle_lambda", "bend_lambda"):
             work[name][:] = 0.0
         constraints = self._constraints(model, work, x, dt)
-        sweeps, batch = 0, self.iterations or 1
+        sweeps, batch, residual = 0, self.iterations or 1, None
         while True:
             _sweep(*constraints, batch)
             sweeps += batch
+            if self.iterations and not self.tally.first:
+                break  # a fixed count measures its residual once a frame (ConvergenceTally)
             residual = potential_residual(model, x, x_hat, work["inertia"], work["force"], work["weight"])
             if self.iterations or residual < self.tolerance or sweeps >= self.max_iterations:
                 break
             # check at 1, 2, 3, 4, 6, 9, 13, ... sweeps: the checks cost a third of the sweeps at most
             batch = min(max(1, sweeps // 2), self.max_iterations - sweeps)
-        work["last_residual"] = residual
+        if residual is not None:
+            work["last_residual"] = residual
         self.tally.add(residual, sweeps, capped=self.iterations is None and residual >= self.tolerance)
         _finish(state_in.x, x, state_out.v, model.inv_mass, model.damping, dt, model.collider_kind,
                 model.collider_params, model.collider_data, state_in.collider_pose, state_out.collider_pose,
