@@ -56,3 +56,13 @@ def test_divergence_stops_with_a_diagnosis_and_keeps_earlier_frames(tmp_path):
 def test_inconsistent_scene_is_a_scene_error():
     with pytest.raises(SceneError, match="cloth.pin: pin selector 'i:40'"):
         build_simulation(load_scene("sphere", ["cloth.pin=['i:40']"]))
+
+
+def test_a_run_whose_steps_hit_the_iteration_cap_warns_once_naming_the_worst_frame(tmp_path):
+    # a denim strip held level: one XPBD sweep a step cannot balance its weight
+    overrides = ["solver.name=xpbd", "solver.max_iterations=1", "output.frames=4", "output.formats=['npz']"]
+    result = run_scene(load_scene("cantilever", overrides), tmp_path)
+    report = json.loads((tmp_path / "run.json").read_text())
+    capped = [warning for warning in report["warnings"] if "iteration cap" in warning]
+    assert len(capped) == 1 and "worst frame" in capped[0] and capped[0] in result.warnings
+    assert sum(report["per_frame"]["capped"]) == report["steps"] and report["per_frame"]["sweeps"] == [1.0] * 4
