@@ -6,7 +6,7 @@ pose rows of ``State.collider_pose`` (see ``clothsim.geometry.motion``).
 """
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
 from clothsim.geometry.sdf import shape_distance, shape_sdf
@@ -177,3 +177,22 @@ def count_touching(x, kind, params, data, pose, thickness, tolerance):
                 count += 1
                 break
     return count
+
+
+@njit(cache=True, parallel=True)
+def finish_step(x_in, x_out, v_out, inv_mass, dt, collider_kind, collider_params, collider_data, pose_in, pose_out,
+            collider_thickness, collider_friction):  # fmt: skip
+    """v' = (x' - x) / dt, then contact along the step: how backward Euler and VBD end a step."""
+    for p in prange(x_in.shape[0]):
+        if inv_mass[p] == 0.0:
+            v_out[p, 0] = v_out[p, 1] = v_out[p, 2] = 0.0
+            continue
+        vx = (x_out[p, 0] - x_in[p, 0]) / dt
+        vy = (x_out[p, 1] - x_in[p, 1]) / dt
+        vz = (x_out[p, 2] - x_in[p, 2]) / dt
+        px, py, pz, vx, vy, vz = resolve_contact(
+            x_in[p, 0], x_in[p, 1], x_in[p, 2], x_out[p, 0], x_out[p, 1], x_out[p, 2], vx, vy, vz, dt,
+            collider_kind, collider_params, collider_data, pose_in, pose_out, collider_thickness, collider_friction,
+        )  # fmt: skip
+        x_out[p, 0], x_out[p, 1], x_out[p, 2] = px, py, pz
+        v_out[p, 0], v_out[p, 1], v_out[p, 2] = vx, vy, vz

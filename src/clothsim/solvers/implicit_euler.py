@@ -9,7 +9,7 @@ from numba import njit, prange
 from scipy.sparse.linalg import splu
 
 from clothsim.sim.collision import CollisionPass
-from clothsim.sim.contacts import resolve_contact
+from clothsim.sim.contacts import finish_step
 from clothsim.sim.elastic import elastic_energy, elastic_forces
 from clothsim.sim.forces import external_force
 from clothsim.sim.hessian import assemble, block_multiply, block_pattern, to_scipy
@@ -121,7 +121,7 @@ class SolverImplicitEuler:
             potential = candidate
         work["last_residual"] = float(residual)
         self.tally.add(float(residual), newton, capped=self.iterations is None and residual >= self.tolerance)
-        _finish(state_in.x, x, state_out.v, model.inv_mass, dt, model.collider_kind, model.collider_params,
+        finish_step(state_in.x, x, state_out.v, model.inv_mass, dt, model.collider_kind, model.collider_params,
                 model.collider_data, state_in.collider_pose, state_out.collider_pose, model.collider_thickness,
                 model.collider_friction)  # fmt: skip
         self.collisions.apply(model, state_in, state_out, dt)
@@ -300,22 +300,3 @@ def _invert3(m, out):
     out[0, 2] = (m[0, 1] * m[1, 2] - m[0, 2] * m[1, 1]) * inv
     out[1, 2] = (m[0, 2] * m[1, 0] - m[0, 0] * m[1, 2]) * inv
     out[2, 2] = (m[0, 0] * m[1, 1] - m[0, 1] * m[1, 0]) * inv
-
-
-@njit(cache=True, parallel=True)
-def _finish(x_in, x_out, v_out, inv_mass, dt, collider_kind, collider_params, collider_data, pose_in, pose_out,
-            collider_thickness, collider_friction):  # fmt: skip
-    """v' = (x' - x) / dt, then contact along the step."""
-    for p in prange(x_in.shape[0]):
-        if inv_mass[p] == 0.0:
-            v_out[p, 0] = v_out[p, 1] = v_out[p, 2] = 0.0
-            continue
-        vx = (x_out[p, 0] - x_in[p, 0]) / dt
-        vy = (x_out[p, 1] - x_in[p, 1]) / dt
-        vz = (x_out[p, 2] - x_in[p, 2]) / dt
-        px, py, pz, vx, vy, vz = resolve_contact(
-            x_in[p, 0], x_in[p, 1], x_in[p, 2], x_out[p, 0], x_out[p, 1], x_out[p, 2], vx, vy, vz, dt,
-            collider_kind, collider_params, collider_data, pose_in, pose_out, collider_thickness, collider_friction,
-        )  # fmt: skip
-        x_out[p, 0], x_out[p, 1], x_out[p, 2] = px, py, pz
-        v_out[p, 0], v_out[p, 1], v_out[p, 2] = vx, vy, vz
