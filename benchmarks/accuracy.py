@@ -8,7 +8,7 @@ Writes benchmarks/ACCURACY.md. Every figure is measured in this run, with no sol
   self-collision off: largest edge strain, final positions against a converged reference (implicit_euler at
   tolerance 1e-6 and 4x the steps), simulated seconds per wall second (kernels compiled before the clock);
 - one sweep of each iterative solver against one explicit step, in ns per vertex, at N x N.
-Run: ``.venv/bin/python benchmarks/accuracy.py [--n 32 64 128] [--solvers vbd xpbd]``.
+Run: ``.venv/bin/python benchmarks/accuracy.py [--n 32 64 128] [--solvers vbd xpbd] [--out FILE]``.
 """
 
 import argparse
@@ -129,6 +129,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, nargs="+", default=[32, 64, 128])
     parser.add_argument("--solvers", nargs="+", default=[DEFAULT_SOLVER])
+    parser.add_argument("--out", type=Path, default=OUT, help="where the report goes (default: ACCURACY.md)")
     args = parser.parse_args()
     lines = Report()
     lines += ["# Accuracy at default settings", "", f"`benchmarks/accuracy.py`; default solver `{DEFAULT_SOLVER}`. "
@@ -163,10 +164,10 @@ def main() -> None:
             sweep, explicit = sweep_cost(n, solver)
             lines.append(f"| {n} | {result['substeps']} | {result['strain'] * 100:.2f} % | "
                          f"{result['max_error'] * 1e3:.2f} / {result['mean_error'] * 1e3:.2f} | "
-                         f"{result['speed']:.2f} | {sweep:.0f} | {explicit:.0f} |")
+                         f"{result['speed']:.3g} | {sweep:.0f} | {explicit:.0f} |")
         lines.append("")
-    OUT.write_text("\n".join(lines) + "\n")
-    print(f"wrote {OUT}")
+    args.out.write_text("\n".join(lines) + "\n")
+    print(f"wrote {args.out}")
 
 
 if __name__ == "__main__":

@@ -40,7 +40,10 @@ def simulate(
         raise ValueError("simulate needs substeps >= 1, frame_count >= 0, first_frame >= 0 and frame_dt > 0 [s]")
     origin = state.t - first_frame * frame_dt
     current, spare = state.copy(), state.copy()
+    begin_frame = getattr(solver, "begin_frame", None)
     for frame in range(first_frame + 1, first_frame + frame_count + 1):
+        if begin_frame is not None:
+            begin_frame()
         steps = substeps if fixed else substeps(current)
         dt = frame_dt / steps
         for _ in range(steps):

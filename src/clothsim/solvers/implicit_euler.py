@@ -18,6 +18,13 @@ from clothsim.sim.residual import DEFAULT_TOLERANCE, ConvergenceTally, check_con
 from clothsim.sim.state import State, update_collider_poses
 
 
+# CG on the factors of an earlier Newton matrix (the same frame): at most REUSE_ITERATIONS (about a third of a
+# factorisation's cost at 32 x 32) to REUSE_TOLERANCE, which leaves the Newton iterations of the cotton drape
+# as they were with exact solves (NOTES.md section 10)
+REUSE_ITERATIONS = 10
+REUSE_TOLERANCE = 1e-2
+
+
 @dataclass(frozen=True)
 class SolverImplicitEuler:
     """Backward Euler on every elastic term, with gravity and external forces taken at the step's start.
@@ -31,7 +38,10 @@ class SolverImplicitEuler:
     be positive semi-definite, so each direction descends), with a backtracking line search on Phi.
     Where CG does not reach its tolerance within ``cg_iterations`` (stiff membranes next to soft
     bending make the system ill-conditioned: a denim cantilever needs thousands of iterations), that
-    and every later Newton system of the run is solved by sparse LU instead (SuperLU through SciPy).
+    and every later Newton system of the run is solved by sparse LU instead (SuperLU through SciPy):
+    a system is factored once, and its factors precondition CG on the frame's next systems until CG takes
+    more than ``REUSE_ITERATIONS`` (then the system at hand is factored); the factors are dropped at each
+    frame's start (``begin_frame``), so a resumed run repeats the unbroken one bit for bit.
     Pinned particles are fixed degrees of freedom (their rows are dropped). Then ``v' = (x' - x) / dt``
     and contact as in the explicit solvers: the step is swept against each collider, projected out of
     it, and Coulomb friction applied relative to the collider surface (contacts are resolved after the
@@ -98,15 +108,18 @@ class SolverImplicitEuler:
             assemble(model, pattern, x, work["values"])
             _add_inertia(work["values"], pattern.diagonal, inertia)
             achieved = np.inf
-            if not work["direct"]:
+            if work["factors"] is not None:
+                achieved = self._factor_preconditioned_cg(work, gradient, direction)
+            elif not work["direct"]:
                 achieved = _conjugate_gradient(
                     pattern.row_offset, pattern.column, work["values"], pattern.diagonal, model.inv_mass, gradient,
                     direction, work["r"], work["z"], work["p"], work["q"], work["block_inverse"],
                     self.cg_iterations, self.cg_tolerance,
                 )  # fmt: skip
-            if achieved > self.cg_tolerance:
+            if achieved == np.inf or (work["factors"] is None and achieved > self.cg_tolerance):
                 work["direct"] = True  # this model's systems are too ill-conditioned for CG: stay direct
-                _direct_solve(pattern, work["values"], free, gradient, direction)
+                work["factors"] = _factor(pattern, work["values"], free)
+                direction[free] = work["factors"].solve(-gradient[free].ravel()).reshape(-1, 3)
             # backtracking line search on the incremental potential
             trial, step_length = work["trial"], 1.0
             slope = float(np.vdot(gradient, direction))
@@ -125,6 +138,42 @@ class SolverImplicitEuler:
                 model.collider_data, state_in.collider_pose, state_out.collider_pose, model.collider_thickness,
                 model.collider_friction)  # fmt: skip
         self.collisions.apply(model, state_in, state_out, dt)
+
+    def begin_frame(self) -> None:
+        """Forget the factors kept between steps, so that a run resumed at a frame repeats the unbroken one."""
+        self._workspace["factors"] = None
+
+    def _factor_preconditioned_cg(self, work: dict, gradient: np.ndarray, direction: np.ndarray) -> float:
+        """Solve ``A direction = -gradient`` by CG preconditioned with the factors of an earlier Newton matrix.
+
+        Within a frame the matrix changes little between Newton iterations and steps, so a few iterations
+        replace a factorisation. Returns the relative residual reached, inf where it took more than
+        ``REUSE_ITERATIONS`` to reach ``REUSE_TOLERANCE``.
+        """
+        pattern, values, free, factors = work["pattern"], work["values"], work["free"], work["factors"]
+        r, z, p, q = work["r"], work["z"], work["p"], work["q"]
+        direction[:] = 0.0
+        np.negative(gradient, out=r)
+        norm0 = np.linalg.norm(r)
+        if norm0 == 0.0:
+            return 0.0
+        z[free] = factors.solve(r[free].ravel()).reshape(-1, 3)
+        p[:] = z
+        rz = np.vdot(r, z)
+        for _ in range(REUSE_ITERATIONS):
+            block_multiply(pattern.row_offset, pattern.column, values, p, q)
+            q[work["pinned"]] = 0.0
+            alpha = rz / np.vdot(p, q)
+            _add_scaled(direction, alpha, p)
+            _add_scaled(r, -alpha, q)
+            achieved = np.linalg.norm(r) / norm0
+            if achieved < REUSE_TOLERANCE:
+                return achieved
+            z[free] = factors.solve(r[free].ravel()).reshape(-1, 3)
+            rz, rz_old = np.vdot(r, z), rz
+            p *= rz / rz_old
+            p += z
+        return np.inf
 
     def residual(self, model: Model) -> float:
         """Return the last step's relative Newton residual ``|grad Phi| / |M g|`` [-] before contact."""
@@ -154,8 +203,8 @@ class SolverImplicitEuler:
             pattern = block_pattern(model)
             shape = (model.particle_count, 3)
             work.update(model=model, pattern=pattern, values=np.zeros((pattern.block_count, 3, 3)),
-                        block_inverse=np.zeros((model.particle_count, 3, 3)), free=model.inv_mass > 0.0,
-                        last_residual=0.0, direct=False, inertia=np.zeros(model.particle_count),
+                        block_inverse=np.zeros((model.particle_count, 3, 3)), free=model.inv_mass > 0.0, pinned=model.inv_mass == 0.0,
+                        last_residual=0.0, direct=False, factors=None, inertia=np.zeros(model.particle_count),
                         weight=weight_norm(model), **{name: np.zeros(shape) for name in
                         ("x_hat", "gradient", "direction", "force", "trial", "r", "z", "p", "q")})  # fmt: skip
         return work
@@ -250,17 +299,23 @@ def _conjugate_gradient(row_offset, column, values, diagonal, inv_mass, gradient
     return np.sqrt(_dot(r, r)) / norm0
 
 
-def _direct_solve(pattern, values, free, gradient, direction) -> None:
-    """Solve ``A direction = -gradient`` on the free particles by sparse LU.
+def _factor(pattern, values, free):
+    """Return the sparse LU factors of the Newton matrix A on the free particles' degrees of freedom.
 
     A is symmetric positive definite: SuperLU in its symmetric mode (minimum degree on A^T + A, pivots
     on the diagonal) factors the 32 x 32 cotton drape's systems in 24 ms where its general defaults took 66.
     """
     dofs = np.repeat(free, 3)
     matrix = to_scipy(pattern, values).tocsc()[dofs][:, dofs]
-    factors = splu(matrix, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
-    direction[:] = 0.0
-    direction[free] = factors.solve(-gradient[free].ravel()).reshape(-1, 3)
+    return splu(matrix, permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options={"SymmetricMode": True})
+
+
+@njit(cache=True)
+def _add_scaled(out, scale, vector):
+    """out += scale * vector, in place."""
+    for i in range(out.shape[0]):
+        for k in range(3):
+            out[i, k] += scale * vector[i, k]
 
 
 @njit(cache=True, inline="always")
