@@ -31,6 +31,7 @@ from compare import MATCH_FRAME, MATCH_TOLERANCE, MEAN_TOLERANCE, TOP_TOLERANCE,
 ENGINES = [
     ("clothsim_symplectic", "clothsim symplectic Euler"),
     ("clothsim_xpbd", "clothsim XPBD"),
+    ("clothsim_default", "clothsim default (implicit Euler)"),
     ("warp", "Warp (CPU), spring kernel"),
     ("taichi", "Taichi (CPU), spring kernel"),
     ("newton_xpbd", "Newton XPBD (CPU)"),
@@ -38,7 +39,7 @@ ENGINES = [
     ("pypbd", "pypbd cloth"),
     ("numpy_reference", "NumPy"),
 ]
-CLOTHSIM = ("clothsim_symplectic", "clothsim_xpbd")
+CLOTHSIM = ("clothsim_symplectic", "clothsim_xpbd", "clothsim_default")
 CHECK_N, CHECK_FRAMES = 32, 60
 
 

@@ -143,12 +143,12 @@ def _solver_parameters(scene: Scene) -> dict:
 
 
 def _self_collision_warnings(model: Model) -> list[str]:
-    """Warn when the cloth is too fine for its thickness: its own neighbours would count as layers."""
+    """Warn when the cloth is fine for its thickness: self-collision then lists many of its own neighbours."""
     if not model.self_collision or model.mean_edge_length >= 2.0 * model.thickness:
         return []
     return [
         f"cloth.thickness = {model.thickness * 1e3:.3g} mm is more than half the mean edge length "
-        f"({model.mean_edge_length * 1e3:.3g} mm): self-collision will be slow and may stiffen the cloth; "
+        f"({model.mean_edge_length * 1e3:.3g} mm): self-collision will be slow and may hold fast motion back; "
         "lower cloth.thickness or set cloth.self_collision = false for a cloth that never meets itself"
     ]
 

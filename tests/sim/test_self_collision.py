@@ -187,3 +187,59 @@ def test_friction_between_layers_stops_a_sliding_sheet():
     # Coulomb: the sheet stops after v^2 / (2 mu g) = 1.6 cm; without friction it glides 12.5 cm in 0.25 s
     assert travelled[0.0] > 0.1
     assert travelled[0.8] < 0.04
+
+
+def folded_strip(n: int = 24, length: float = 0.12, gap: float = 0.004):
+    """A strip ``length`` [m] long folded at rest into a U: two straight legs ``gap`` apart, joined by a half circle."""
+    flat = build_grid((n, 3), (length, 0.01), center=(0.0, 0.0, 0.0))
+    s = flat.x[:, 0] + length / 2  # arc length along the strip
+    leg = (length - np.pi * gap / 2) / 2
+    angle = np.clip((s - leg) / (gap / 2), 0.0, np.pi)
+    along = np.where(s < leg, s, np.where(s > leg + np.pi * gap / 2, 2 * leg + np.pi * gap / 2 - s, leg))
+    x = np.stack([along + (gap / 2) * np.sin(angle), flat.x[:, 1], (gap / 2) * (1.0 - np.cos(angle))], axis=1)
+    return TriangleMesh(x=x, triangles=flat.triangles, uv=flat.uv)
+
+
+def test_layer_neighbours_are_the_vertices_within_reach_along_the_cloth():
+    """Against SciPy's Dijkstra on the rest edges, on a strip folded so that its legs are close in space only."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import dijkstra
+
+    from clothsim.sim.self_collision import layer_neighbours
+
+    model = sheet_model(folded_strip())
+    edges, x = model.edges, model.x_rest
+    lengths = np.linalg.norm(x[edges[:, 1]] - x[edges[:, 0]], axis=1)
+    graph = coo_matrix((lengths, (edges[:, 0], edges[:, 1])), shape=(model.particle_count,) * 2)
+    separation = 0.006
+    paths = dijkstra(graph, directed=False)
+    offset, vertices = layer_neighbours(model, separation)
+    for p in range(model.particle_count):
+        expected = np.flatnonzero(paths[p] <= separation + lengths.max() + 1e-12)
+        assert np.array_equal(vertices[offset[p] : offset[p + 1]], expected)
+    close_in_space = np.linalg.norm(x[:, None] - x[None], axis=2) < separation
+    assert (close_in_space & (paths > separation + lengths.max())).any()  # the legs: near, yet other layers
+
+
+def test_a_cloth_finer_than_its_thickness_runs_and_its_legs_still_collide():
+    """A 55 mm strip of 1.1 mm edges under the default 3 mm thickness once diverged at its first frame, its own
+    neighbours repelling each other; now it hangs to the end, while two layers of it still keep apart."""
+    from clothsim.io.scene import validate_scene
+    from clothsim.run import build_simulation
+
+    sim = build_simulation(validate_scene({
+        "cloth": {"resolution": [51, 5], "size": [0.055, 0.0044], "center": [0, 0, 0.3], "pin": ["i:0-1"]},
+        "material": {"preset": "cotton"}, "output": {"frames": 12},
+    }))  # fmt: skip
+    assert sim.model.self_collision and sim.model.mean_edge_length < 0.5 * sim.model.thickness
+    *_, last = simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
+                        frame_count=sim.frame_count)  # fmt: skip
+    assert np.isfinite(last.x).all() and last.x[:, 2].min() < 0.3 - 0.01  # it hangs down
+    # the folded strip's legs, 2 mm apart at rest (less than the thickness), are pushed to the thickness
+    model = sheet_model(folded_strip(gap=0.002), thickness=0.003)
+    x_out = model.x_rest.copy()
+    v_out = np.zeros_like(x_out)
+    resolve_self_collisions(model, model.x_rest, x_out, v_out, 1e-3, SelfCollisionWorkspace(model.particle_count,
+                            model.triangle_count), dynamic=True)  # fmt: skip
+    legs = np.abs(model.x_rest[:, 2] - 0.001) > 0.0009  # the two flat legs, not the bend
+    assert np.abs(x_out[legs] - model.x_rest[legs]).max() > 1e-4

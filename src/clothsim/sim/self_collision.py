@@ -33,15 +33,18 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
    their closest points to ``thickness`` (Gauss-Seidel, ``SELF_ITERATIONS`` sweeps), with weights
    ``c_k`` (1 and minus the barycentric weights, or the edges' ``1 - s, s, -(1 - t), -t``) that sum
    to zero, so linear momentum is kept; Coulomb friction removes up to ``friction`` times the push
-   from the pair's relative tangential motion over the step. Pairs of one layer (joined by an edge
-   and closer than ``REST_SEPARATION`` thicknesses at rest) are not pushed: their in-plane
-   compression is the membrane's business.
+   from the pair's relative tangential motion over the step. Pairs of one layer are not pushed: their
+   in-plane compression is the membrane's business. A pair is of one layer when its features are closer
+   than ``REST_SEPARATION`` thicknesses at rest and also along the cloth: some vertex of one lies within
+   that distance plus the longest rest edge of some vertex of the other, on a path of rest edges
+   (``layer_neighbours``, found once per cloth). Two sheets close at rest but apart along the cloth
+   (a garment's front and back) are layers; a cloth much finer than its thickness repels none of its
+   own neighbours.
 5. The bound is applied last (displacements relative to u longer than it are shortened), then the
    velocities of a dynamic solver change by ``dx / dt``.
 
 Next to another layer d away a vertex's step is held to ``SAFE_FRACTION * d`` once the two sides' reaches
-could close d; steps that could not are left alone. The thickness should stay below half the mean edge
-length, or a layer's own neighbours act as other layers.
+could close d; steps that could not are left alone.
 """
 
 import numba
@@ -104,6 +107,7 @@ class SelfCollisionWorkspace:
         self.chunk_vertex = np.zeros(0, dtype=np.int32)
         self.stamp = np.zeros((numba.config.NUMBA_NUM_THREADS, particle_count), dtype=np.int64)  # a row per thread
         self.listed, self.lists = False, 0
+        self.layer_offset, self.layer = None, None  # layer_neighbours of the cloth, found at the first list
         self.x_before = np.zeros((particle_count, 3))
         self.clamped = np.zeros(particle_count, dtype=np.bool_)
         self.move, self.drift_move = np.zeros(3), np.zeros(3)
@@ -207,8 +211,11 @@ def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
     work.reserve(total)
     _compact(work.found, work.found_distance, work.count, work.pair_offset, work.pairs, work.list_distance)
     work.drift[:] = 0.0
-    _mark_one_layer(work.pairs[:total], model.triangles, model.edges, model.edge_neighbour_offset,
-                    model.edge_neighbour, model.x_rest, REST_SEPARATION * model.thickness, work.one_layer)  # fmt: skip
+    separation = REST_SEPARATION * model.thickness
+    if work.layer is None:
+        work.layer_offset, work.layer = layer_neighbours(model, separation)
+    _mark_one_layer(work.pairs[:total], model.triangles, model.edges, work.layer_offset, work.layer, model.x_rest,
+                    separation, work.one_layer)  # fmt: skip
     _chunk_the_list(work, model, total)
     work.pairs_found, work.listed = total, True
     work.x_listed[:] = x_in
@@ -262,22 +269,65 @@ def _chunk_vertices(pairs, triangles, edges, list_distance, one_layer, span, sta
             offset[chunk + 1] += offset[chunk]
 
 
-@njit(cache=True, inline="always")
-def _joined(offset, neighbour, p, q):
-    """Whether mesh vertices p and q share an edge."""
-    for k in range(offset[p], offset[p + 1]):
-        if neighbour[k] == q:
-            return True
-    return False
+def layer_neighbours(model, separation: float) -> tuple[np.ndarray, np.ndarray]:
+    """Return the CSR (offset, vertices, each row ascending) of the vertices within ``separation`` plus the longest
+    rest edge [m] of each vertex along a path of the cloth's rest edges, the vertex itself included."""
+    lengths = np.linalg.norm(model.x_rest[model.edges[:, 1]] - model.x_rest[model.edges[:, 0]], axis=1)
+    reach = separation + float(lengths.max(initial=0.0))
+    count = model.particle_count
+    threads = numba.config.NUMBA_NUM_THREADS
+    distance, queue = np.full((threads, count), np.inf), np.zeros((threads, count), dtype=np.int32)
+    sizes, offset = np.zeros(count, dtype=np.int64), np.zeros(count + 1, dtype=np.int64)
+    args = (model.edge_neighbour_offset, model.edge_neighbour, model.x_rest, reach, distance, queue)
+    _paths_within(*args, sizes, offset, np.zeros(0, dtype=np.int32), False)
+    np.cumsum(sizes, out=offset[1:])
+    vertices = np.zeros(offset[-1], dtype=np.int32)
+    _paths_within(*args, sizes, offset, vertices, True)
+    return offset, vertices
 
 
 @njit(cache=True, parallel=True)
-def _mark_one_layer(pairs, triangles, edges, offset, neighbour, x_rest, separation, one_layer):
-    """one_layer[k] = whether pair k is of one layer: joined by an edge and closer than ``separation`` [m] at rest.
+def _paths_within(offset, neighbour, x, reach, distance, queue, sizes, row_offset, rows, fill):
+    """Count (``fill`` False: into ``sizes``) or write (into ``rows`` at ``row_offset``, ascending) the vertices
+    within path length ``reach`` [m] of each vertex (shortest paths over the rest edges)."""
+    for source in prange(x.shape[0]):
+        thread = get_thread_id()
+        dist, seen = distance[thread], queue[thread]
+        dist[source], seen[0], found = 0.0, source, 1
+        changed = True
+        while changed:  # Bellman-Ford over the vertices reached so far, each of which is listed once
+            changed, i = False, 0
+            while i < found:
+                p = seen[i]
+                i += 1
+                for k in range(offset[p], offset[p + 1]):
+                    q = neighbour[k]
+                    d = dist[p] + np.sqrt((x[q, 0] - x[p, 0]) ** 2 + (x[q, 1] - x[p, 1]) ** 2 + (x[q, 2] - x[p, 2]) ** 2)
+                    if d <= reach and d < dist[q]:
+                        if dist[q] == np.inf:
+                            seen[found] = q
+                            found += 1
+                        dist[q], changed = d, True
+        if fill:
+            rows[row_offset[source] : row_offset[source] + found] = np.sort(seen[:found])
+        else:
+            sizes[source] = found
+        for i in range(found):
+            dist[seen[i]] = np.inf
 
-    Such pairs are neighbours in the cloth (two sheets close at rest are not), whose in-plane
-    compression the repulsion must not resist.
-    """
+
+@njit(cache=True)
+def _within(offset, vertices, p, q):
+    """Whether q is in p's row of the ascending CSR (offset, vertices)."""
+    row = vertices[offset[p] : offset[p + 1]]
+    i = np.searchsorted(row, q)
+    return i < row.shape[0] and row[i] == q
+
+
+@njit(cache=True, parallel=True)
+def _mark_one_layer(pairs, triangles, edges, layer_offset, layer, x_rest, separation, one_layer):
+    """one_layer[k] = whether pair k is of one layer: closer than ``separation`` [m] at rest, and near along the
+    cloth (a vertex of each in the other's row of ``layer_neighbours``)."""
     for k in prange(pairs.shape[0]):
         one_layer[k] = False
         if _stencil(pairs[k], triangles, edges, x_rest)[8] >= separation * separation:
@@ -288,11 +338,11 @@ def _mark_one_layer(pairs, triangles, edges, offset, neighbour, x_rest, separati
         else:
             first = (edges[pairs[k, 1], 0], edges[pairs[k, 1], 1])
             second = (edges[pairs[k, 2], 0], edges[pairs[k, 2], 1], edges[pairs[k, 2], 1])
-        joined = False
+        near = False
         for p in first:
             for q in second:
-                joined |= _joined(offset, neighbour, p, q)
-        one_layer[k] = joined
+                near |= _within(layer_offset, layer, p, q)
+        one_layer[k] = near
 
 
 @njit(cache=True, parallel=True)
