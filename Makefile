@@ -38,6 +38,7 @@ bench: $(BIN)/clothsim system
 	$(BIN)/python benchmarks/continuum.py
 	$(BIN)/python benchmarks/collision.py
 	$(BIN)/python benchmarks/bookkeeping.py
+	$(BIN)/python benchmarks/linear_solve.py
 
 # clothsim against Warp, Newton, Taichi, pypbd and NumPy on one scene (their own environment): benchmarks/RESULTS.md
 peers: $(BIN)/clothsim

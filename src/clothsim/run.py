@@ -349,8 +349,8 @@ class _FrameMetrics:
         self.model, self.solver, self.plan = model, solver, plan
         self.edges = mesh_edges(model.triangles)
         self.rest_length = np.linalg.norm(model.x_rest[self.edges[:, 1]] - model.x_rest[self.edges[:, 0]], axis=1)
-        names = ("substeps", "largest_strain", "contacts", "body_contacts", "self_contacts", "step_seconds",
-                 "collision_seconds")  # fmt: skip
+        names = ("substeps", "largest_strain", "contacts", "body_contacts", "self_contacts", "self_pairs",
+                 "self_rebuilds", "self_held", "step_seconds", "collision_seconds")  # fmt: skip
         self.series: dict[str, list] = {name: [] for name in names}
         if hasattr(solver, "convergence"):
             self.series.update(residual=[], sweeps=[], capped=[])
@@ -359,6 +359,7 @@ class _FrameMetrics:
     def start(self) -> None:
         """Start timing the first frame, and drop the warm-up step's collision time."""
         self.solver.collisions.take_seconds()
+        self.solver.collisions.take_self_counts()
         if "residual" in self.series:
             self.solver.convergence(self.model)
         self.last = time.perf_counter()
@@ -374,6 +375,7 @@ class _FrameMetrics:
                                        state.collider_pose, model.collider_thickness, self.TOUCH_TOLERANCE),
             "body_contacts": collisions.cloth_body_contacts,
             "self_contacts": collisions.self_contacts,
+            **collisions.take_self_counts(),
             "step_seconds": (now - self.last) / self.plan.last,
             "collision_seconds": collision_seconds / max(steps, 1),
         }  # fmt: skip

@@ -223,18 +223,24 @@ def test_layer_neighbours_are_the_vertices_within_reach_along_the_cloth():
 
 def test_a_cloth_finer_than_its_thickness_runs_and_its_legs_still_collide():
     """A 55 mm strip of 1.1 mm edges under the default 3 mm thickness once diverged at its first frame, its own
-    neighbours repelling each other; now it hangs to the end, while two layers of it still keep apart."""
+    neighbours repelling each other; now it swings exactly as without self-collision, while two layers of it
+    still keep apart."""
     from clothsim.io.scene import validate_scene
     from clothsim.run import build_simulation
 
-    sim = build_simulation(validate_scene({
-        "cloth": {"resolution": [51, 5], "size": [0.055, 0.0044], "center": [0, 0, 0.3], "pin": ["i:0-1"]},
-        "material": {"preset": "cotton"}, "output": {"frames": 12},
-    }))  # fmt: skip
-    assert sim.model.self_collision and sim.model.mean_edge_length < 0.5 * sim.model.thickness
-    *_, last = simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
-                        frame_count=sim.frame_count)  # fmt: skip
-    assert np.isfinite(last.x).all() and last.x[:, 2].min() < 0.3 - 0.01  # it hangs down
+    ends = []
+    for enabled in (True, False):
+        sim = build_simulation(validate_scene({
+            "cloth": {"resolution": [51, 5], "size": [0.055, 0.0044], "center": [0, 0, 0.3], "pin": ["i:0-1"],
+                      "self_collision": enabled},
+            "material": {"preset": "cotton"}, "output": {"frames": 12},
+        }))  # fmt: skip
+        assert sim.model.mean_edge_length < 0.5 * sim.model.thickness
+        *_, last = simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
+                            frame_count=sim.frame_count)  # fmt: skip
+        ends.append(last.x)
+    assert ends[0][:, 2].min() < 0.3 - 0.003  # it swings down
+    np.testing.assert_allclose(ends[0], ends[1], rtol=0, atol=1e-9)  # and never meets itself
     # the folded strip's legs, 2 mm apart at rest (less than the thickness), are pushed to the thickness
     model = sheet_model(folded_strip(gap=0.002), thickness=0.003)
     x_out = model.x_rest.copy()
@@ -243,3 +249,19 @@ def test_a_cloth_finer_than_its_thickness_runs_and_its_legs_still_collide():
                             model.triangle_count), dynamic=True)  # fmt: skip
     legs = np.abs(model.x_rest[:, 2] - 0.001) > 0.0009  # the two flat legs, not the bend
     assert np.abs(x_out[legs] - model.x_rest[legs]).max() > 1e-4
+
+
+def test_a_sheet_moving_as_one_is_not_held_back_by_its_own_pairs():
+    """A sheet pinned at one corner swings 0.06 rad about it in one step (its far edge moves 6.6 mm, 0.66 edge,
+    past its own pairs' reach): no pair closes, so the bound must shorten no step (the reaches alone held them)."""
+    mesh = build_grid((12, 12), (0.11, 0.11), center=(0.0, 0.0, 0.5))
+    model = sheet_model(mesh, pinned=[0])
+    angle, pin = 0.06, model.x_rest[0]
+    rotation = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(angle), -np.sin(angle)], [0.0, np.sin(angle), np.cos(angle)]])
+    x_out = pin + (model.x_rest - pin) @ rotation.T
+    moved = x_out.copy()
+    work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
+    resolve_self_collisions(model, model.x_rest, x_out, np.zeros_like(x_out), 1e-3, work, dynamic=True)
+    assert work.pairs_found > 0 and np.linalg.norm(moved - model.x_rest, axis=1).max() > 0.006
+    assert work.held == 0
+    np.testing.assert_array_equal(x_out, moved)

@@ -18,6 +18,9 @@ class CollisionPass:
 
     Attributes:
         self_contacts: Pairs of cloth features closer than the thickness in the last step.
+        self_pairs: Feature pairs in the self-collision list at the last step.
+        self_rebuilds: Times the list was made since the last ``take_self_counts``.
+        self_held: Most particles whose step the self-collision bound shortened in one step, since then.
         body_contacts: Contact points of bodies with colliders and each other in the last step.
         cloth_body_contacts: Cloth particles touching a body in the last step.
         capped: Most particles the self-collision speed cap held back in one step since the last ``runaway``.
@@ -29,6 +32,7 @@ class CollisionPass:
         self._model: Model | None = None
         self._self_work: SelfCollisionWorkspace | None = None
         self.self_contacts = self.body_contacts = self.cloth_body_contacts = 0
+        self.self_pairs = self.self_rebuilds = self.self_held = 0
         self.seconds, self.steps = 0.0, 0
         self.capped = 0
 
@@ -53,9 +57,12 @@ class CollisionPass:
         if model.self_collision:
             if self._model is not model:
                 self._model, self._self_work = model, SelfCollisionWorkspace(model.particle_count, model.triangle_count)
-            resolve_self_collisions(model, state_in.x, state_out.x, state_out.v, dt, self._self_work, dynamic=dynamic,
+            work, lists = self._self_work, self._self_work.lists
+            resolve_self_collisions(model, state_in.x, state_out.x, state_out.v, dt, work, dynamic=dynamic,
                                     collider_pose=state_out.collider_pose)  # fmt: skip
-            self.self_contacts = self._self_work.contacts
+            self.self_contacts, self.self_pairs = work.contacts, work.pairs_found
+            self.self_rebuilds += work.lists - lists
+            self.self_held = max(self.self_held, work.held)
             self.capped = max(self.capped, self._self_work.capped)
             if model.body_count:
                 yield_bodies(state_out.x, model.inv_mass, model.thickness, state_out.bodies_x, state_out.body_pose,
@@ -73,6 +80,12 @@ class CollisionPass:
             return None
         return (f"{capped} particles tried to move more than {SAFE_FRACTION * SEARCH_CAP:g} mean edge lengths in "
                 "one step and were held back by the self-collision step bound")  # fmt: skip
+
+    def take_self_counts(self) -> dict:
+        """Return ``self_pairs``, ``self_rebuilds`` and ``self_held``, and start counting the last two again."""
+        counts = {"self_pairs": self.self_pairs, "self_rebuilds": self.self_rebuilds, "self_held": self.self_held}
+        self.self_rebuilds = self.self_held = 0
+        return counts
 
     def take_seconds(self) -> tuple[float, int]:
         """Return ``(seconds, steps)`` since the last call, and start counting again."""

@@ -29,6 +29,12 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
    and no edge through an edge, hence no two triangles that share no vertex come to intersect,
    whatever the speed (Wu, Kavan and Yuksel 2020, "A safe and fast repulsion method for GPU-based
    cloth self collisions"). A state without intersections stays without them.
+   The same sum holds with any common move w in place of u: a pair whose vertices' moves stay within
+   ``SAFE_FRACTION * d`` of their own mean (``_spread``) approaches by less than ``2 SAFE_FRACTION d`` too,
+   so such a pair bounds nothing. A sheet swinging
+   as one, or a fine cloth's own neighbours, are left their motion. Which moves stay so is only known once
+   the bound has shortened some (step 5), so the pairs are checked again after it, up to ``SETTLE_ROUNDS``
+   times; a pass still unsettled then bounds every pair the reaches could close, as above.
 4. Repulsion: pairs closer than ``thickness`` at ``x_out`` are pushed apart along the line between
    their closest points to ``thickness`` (Gauss-Seidel, ``SELF_ITERATIONS`` sweeps), with weights
    ``c_k`` (1 and minus the barycentric weights, or the edges' ``1 - s, s, -(1 - t), -t``) that sum
@@ -40,8 +46,8 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
    (``layer_neighbours``, found once per cloth). Two sheets close at rest but apart along the cloth
    (a garment's front and back) are layers; a cloth much finer than its thickness repels none of its
    own neighbours.
-5. The bound is applied last (displacements relative to u longer than it are shortened), then the
-   velocities of a dynamic solver change by ``dx / dt``.
+5. The bound is applied last (displacements relative to u longer than it are shortened; then step 3's
+   check again), then the velocities of a dynamic solver change by ``dx / dt``.
 
 Next to another layer d away a vertex's step is held to ``SAFE_FRACTION * d`` once the two sides' reaches
 could close d; steps that could not are left alone.
@@ -62,6 +68,7 @@ REPULSION_REACH = 0.1  # how far the repulsion may move a resting particle in on
 LIST_MARGIN = 2.5  # the pair list looks this many times the step's reach ahead, so it lasts several steps
 REPULSION_SPAN = 1.5  # pairs closer than this many thicknesses at a step's end are swept by the repulsion
 REST_SEPARATION = 2.0  # joined pairs closer than this many thicknesses at rest are one layer: not repelled
+SETTLE_ROUNDS = 4  # re-checks after a clamp before every pair the reaches could close is bounded
 CHUNK_PAIRS = 2048  # pairs per chunk of the list: a chunk far from mattering is settled by its vertices alone
 PAIR_VERTEX_TRIANGLE = 0
 PAIR_EDGE_EDGE = 1
@@ -74,6 +81,7 @@ class SelfCollisionWorkspace:
         contacts: Pairs closer than the thickness at the last step's end, before the repulsion.
         pairs_found: Feature pairs within the search radius at the last step.
         capped: Particles that tried to move more than the speed cap in the last step.
+        held: Particles whose step the bound shortened in the last step.
         lists: How many times the pair list was rebuilt.
     """
 
@@ -115,7 +123,7 @@ class SelfCollisionWorkspace:
         self.sides = np.zeros(triangle_count)
         self.contacts = 0
         self.pairs_found = 0
-        self.capped = 0
+        self.capped = self.held = 0
 
     def reserve(self, pair_count: int) -> None:
         if pair_count > len(self.pairs):
@@ -167,11 +175,26 @@ def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorks
     near = _near_pairs(pairs, model.triangles, model.edges, x_in, work.list_distance, work.one_layer, work.drift,
                        work.reach, REPULSION_SPAN * model.thickness, work.chunk_vertex_offset, work.chunk_vertex,
                        work.chunk_slack[:chunks], work.distance, work.flag, work.chunk_start, work.near)  # fmt: skip
-    _vertex_bounds(pairs, work.near[:near], model.triangles, model.edges, work.distance, work.reach, SAFE_FRACTION,
-                   work.bound, work.partial_bound)  # fmt: skip
+    bounds = (pairs, work.near[:near], model.triangles, model.edges, x_in, x_out, work.distance, work.reach,
+              SAFE_FRACTION, work.bound, work.partial_bound)  # fmt: skip
+    work.bound[:] = work.reach
+    _vertex_bounds(*bounds, True)
     work.contacts = _repel(pairs, work.near[:near], model.triangles, model.edges, x_in, x_out, model.inv_mass,
                            model.thickness, model.self_friction, work.one_layer, work.active)  # fmt: skip
-    return _apply_bound(x_in, x_out, v_out, work.x_before, move, work.bound, dt if dynamic else 0.0, work.clamped)
+    work.clamped[:] = False
+    _apply_bound(x_in, x_out, move, work.bound, work.clamped)
+    # a clamp changes its vertex's move, so pairs that moved as one may not any more: check them again
+    for _ in range(SETTLE_ROUNDS):
+        if not _vertex_bounds(*bounds, True):
+            break
+        _apply_bound(x_in, x_out, move, work.bound, work.clamped)
+    else:
+        _vertex_bounds(*bounds, False)  # unsettled: bound every pair the reaches could close
+        _apply_bound(x_in, x_out, move, work.bound, work.clamped)
+    if dynamic:
+        _add_velocity_change(x_out, work.x_before, dt, v_out)
+    work.held = int(np.count_nonzero(work.clamped))
+    return work.held
 
 
 @njit(cache=True)
@@ -682,29 +705,58 @@ def _near_distances(pairs, near, triangles, edges, x, distance):
         distance[k] = np.sqrt(_stencil(pairs[k], triangles, edges, x)[8])
 
 
+@njit(cache=True, inline="always")
+def _spread(x_in, x_out, a0, a1, b0, b1, b2):
+    """The largest distance [m] of a pair's vertex moves from their mean: over the linear step the features can
+    approach by at most twice this, whatever they move in common (the module docstring's step 3, with the pair's
+    own mean move for u)."""
+    wx = wy = wz = 0.0
+    for i in (a0, a1, b0, b1, b2):
+        wx += x_out[i, 0] - x_in[i, 0]
+        wy += x_out[i, 1] - x_in[i, 1]
+        wz += x_out[i, 2] - x_in[i, 2]
+    wx, wy, wz = wx / 5.0, wy / 5.0, wz / 5.0
+    largest = 0.0
+    for i in (a0, a1, b0, b1, b2):
+        dx = x_out[i, 0] - x_in[i, 0] - wx
+        dy = x_out[i, 1] - x_in[i, 1] - wy
+        dz = x_out[i, 2] - x_in[i, 2] - wz
+        largest = max(largest, dx * dx + dy * dy + dz * dz)
+    return np.sqrt(largest)
+
+
 @njit(cache=True, parallel=True)
-def _vertex_bounds(pairs, near, triangles, edges, distance, reach, fraction, bound, partial):
-    """bound[i] = min(reach[i], fraction * the distance [m] of each near pair involving vertex i whose
-    vertices' reaches could close it); a pair farther apart cannot, and leaves its vertices their reach.
+def _vertex_bounds(pairs, near, triangles, edges, x_in, x_out, distance, reach, fraction, bound, partial, relative):
+    """Lower bound[i] to ``fraction`` times the distance [m] of each near pair involving vertex i that could close
+    it: whose vertices' reaches could, and (``relative``) whose vertices' moves x_in -> x_out spread more than
+    ``fraction`` of it (``_spread``: a sheet moving as one does not close its own pairs, however fast). Return how
+    many bounds fell.
 
     Each thread takes the minimum into its own row of ``partial`` (threads x particles, scratch), then the rows
     are merged: a scatter without atomics.
     """
     for row in prange(partial.shape[0]):
-        partial[row, :] = reach
+        partial[row, :] = bound
     for a in prange(near.shape[0]):
         k = near[a]
         a0, a1, b0, b1, b2 = _pair_vertices(pairs[k], triangles, edges)
         if distance[k] > _closing(reach, a0, a1, b0, b1, b2):
             continue
+        if relative and _spread(x_in, x_out, a0, a1, b0, b1, b2) < fraction * distance[k]:
+            continue
         row = get_thread_id()
         d = fraction * distance[k]
         for i in (a0, a1, b0, b1, b2):
             partial[row, i] = min(partial[row, i], d)
+    fell = 0
     for i in prange(bound.shape[0]):
-        bound[i] = reach[i]
+        least = bound[i]
         for row in range(partial.shape[0]):
-            bound[i] = min(bound[i], partial[row, i])
+            least = min(least, partial[row, i])
+        if least < bound[i]:
+            bound[i] = least
+            fell += 1
+    return fell
 
 
 @njit(cache=True)
@@ -761,26 +813,24 @@ def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction
 
 
 @njit(cache=True, parallel=True)
-def _apply_bound(x_in, x_out, v_out, x_before, move, bound, dt, clamped):
-    """Shorten every displacement relative to ``move`` to ``bound`` [m]; v += (x_out - x_before) / dt unless dt is 0.
-
-    ``clamped[p]`` says whether p was shortened; returns how many were.
-    """
-    count = 0
+def _apply_bound(x_in, x_out, move, bound, clamped):
+    """Shorten every displacement relative to ``move`` to ``bound`` [m]; mark the particles shortened in ``clamped``."""
     for p in prange(x_in.shape[0]):
         dx = x_out[p, 0] - x_in[p, 0] - move[0]
         dy = x_out[p, 1] - x_in[p, 1] - move[1]
         dz = x_out[p, 2] - x_in[p, 2] - move[2]
         length = np.sqrt(dx * dx + dy * dy + dz * dz)
-        limit = bound[p]
-        clamped[p] = length > limit
-        if length > limit:
-            scale = limit / length
+        if length > bound[p]:
+            scale = bound[p] / length
             x_out[p, 0] = x_in[p, 0] + move[0] + scale * dx
             x_out[p, 1] = x_in[p, 1] + move[1] + scale * dy
             x_out[p, 2] = x_in[p, 2] + move[2] + scale * dz
-            count += 1
-        if dt > 0.0:
-            for k in range(3):
-                v_out[p, k] += (x_out[p, k] - x_before[p, k]) / dt
-    return count
+            clamped[p] = True
+
+
+@njit(cache=True, parallel=True)
+def _add_velocity_change(x_out, x_before, dt, v_out):
+    """v_out += (x_out - x_before) / dt: the pass's moves become velocity."""
+    for p in prange(x_out.shape[0]):
+        for k in range(3):
+            v_out[p, k] += (x_out[p, k] - x_before[p, k]) / dt
