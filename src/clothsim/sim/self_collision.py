@@ -175,6 +175,9 @@ def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorks
     near = _near_pairs(pairs, model.triangles, model.edges, x_in, work.list_distance, work.one_layer, work.drift,
                        work.reach, REPULSION_SPAN * model.thickness, work.chunk_vertex_offset, work.chunk_vertex,
                        work.chunk_slack[:chunks], work.distance, work.flag, work.chunk_start, work.near)  # fmt: skip
+    work.contacts = work.held = 0
+    if near == 0 and work.capped == 0:
+        return 0  # no pair could close or be repelled, and no step outran the cap: nothing to move
     bounds = (pairs, work.near[:near], model.triangles, model.edges, x_in, x_out, work.distance, work.reach,
               SAFE_FRACTION, work.bound, work.partial_bound)  # fmt: skip
     work.bound[:] = work.reach
