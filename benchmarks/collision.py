@@ -3,29 +3,56 @@
 Prints, in one run: (1) steps/s of the default scene (xpbd, continuum) at N x N with self-collision off
 (the baseline) and on, the ratio, and the share of the step spent in collision; (2) the same for the
 default scene as shipped (sphere) and the contact scenes (crumple: a heap, every layer in contact;
-torus_drop: a body and a heap), measured over their whole runs. Run: ``.venv/bin/python benchmarks/collision.py``.
+torus_drop: a body and a heap), measured over their whole runs, with how often the pair list was made;
+(3) a strip finer than its thickness (1.1 mm edges, 3 mm) that never meets itself, off against on, and the
+largest distance between the two runs' final positions (zero: self-collision left it alone).
+Run: ``.venv/bin/python benchmarks/collision.py``.
 """
 
 import time
 
-from clothsim.io.scene import load_scene
+import numpy as np
+
+from clothsim.io.scene import load_scene, validate_scene
 from clothsim.run import build_simulation
 from clothsim.sim.simulate import simulate
 
 
+def fine_strip(self_collision: bool, frames: int) -> dict:
+    """A 55 mm cotton strip of 1.1 mm edges clamped at one end, the default 3 mm thick."""
+    return {
+        "cloth": {"resolution": [51, 5], "size": [0.055, 0.0044], "center": [0, 0, 0.3], "pin": ["i:0-1"],
+                  "self_collision": self_collision},
+        "material": {"preset": "cotton"},
+        "output": {"frames": frames + 1},
+    }  # fmt: skip
+
+
 def measure(scene: str, overrides: list[str], frames: int) -> tuple[float, float]:
     """Return (steps/s, share of the step spent in collision) over ``frames`` frames after the first."""
-    sim = build_simulation(load_scene(scene, [*overrides, f"output.frames={frames + 1}"]))
+    rate, share, _, _ = measure_run(scene, overrides, frames)
+    return rate, share
+
+
+def measure_run(scene: str | dict, overrides: list[str], frames: int):
+    """Return (steps/s, collision share, pair lists made per 100 steps, final state) over ``frames`` frames
+    after the first; ``scene`` a name (with ``overrides``) or a whole scene of ``frames + 1`` frames."""
+    if isinstance(scene, dict):
+        sim = build_simulation(validate_scene(scene))
+    else:
+        sim = build_simulation(load_scene(scene, [*overrides, f"output.frames={frames + 1}"]))
     run = simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
                    frame_count=frames + 1)  # fmt: skip
-    next(run)  # compile or load the kernels
+    state = next(run)  # compile or load the kernels
     sim.solver.collisions.take_seconds()
+    sim.solver.collisions.take_self_counts()
+    lists = 0
     start = time.perf_counter()
-    for _ in run:
-        pass
+    for state in run:
+        lists += sim.solver.collisions.take_self_counts()["self_rebuilds"]
     wall = time.perf_counter() - start
     seconds, steps = sim.solver.collisions.take_seconds()
-    return steps / wall, seconds / wall
+    return steps / wall, seconds / wall, 100 * lists / max(steps, 1), state
 
 
 def main() -> None:
@@ -35,11 +62,16 @@ def main() -> None:
         off, _ = measure("sphere", [*size, "cloth.self_collision=false"], 20)
         on, share = measure("sphere", size, 20)
         print(f"{n:>33d}{off:>16,.0f}{on:>15,.0f}{on / off:>9.2f}{share:>18.0%}")
-    print("\nscene        steps/s   collision share   (whole run)")
+    print("\nscene        steps/s   collision share   lists per 100 steps   (whole run)")
     for scene in ("sphere", "crumple", "torus_drop", "napkin_ball"):
         frames = load_scene(scene).output.frames - 1
-        rate, share = measure(scene, [], frames)
-        print(f"{scene:<12s}{rate:>8,.0f}{share:>18.0%}")
+        rate, share, lists, _ = measure_run(scene, [], frames)
+        print(f"{scene:<12s}{rate:>8,.0f}{share:>18.0%}{lists:>22.1f}")
+    off, _, _, alone = measure_run(fine_strip(False, 29), [], 29)
+    on, share, lists, state = measure_run(fine_strip(True, 29), [], 29)
+    gap = float(np.abs(state.x - alone.x).max())
+    print(f"\nfine strip (1.1 mm edges, 3 mm thick): off {off:,.0f} steps/s, on {on:,.0f} ({on / off:.2f}x), "
+          f"collision share {share:.0%}, {lists:.1f} lists per 100 steps, final positions {gap:.1e} m apart")
 
 
 if __name__ == "__main__":
