@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 FORCE_PARAM_WIDTH = 12
 KIND_WIND_NORMAL = 0
@@ -203,3 +203,30 @@ def external_force(p, x, v, t, triangles, vertex_triangle_offset, vertex_triangl
             fy += gy
             fz += gz
     return fx, fy, fz
+
+
+@njit(cache=True, parallel=True)
+def inertial_prediction(x, v, x_hat, x_start, inv_mass, gravity, triangles, vertex_triangle_offset,
+                        vertex_triangle, force_kind, force_params, force_gusts, damping, t, dt):  # fmt: skip
+    """Backward Euler's inertial prediction ``x_hat = x + (dt v + dt^2 (g + f_ext / m)) / (1 + c dt)`` and its
+    iterations' start ``x_start = x + dt v / (1 + c dt)`` [m], with the external forces at the step's start.
+
+    Pinned particles stay where they are in both. The start leaves gravity out: x_hat itself strains the
+    cloth next to its pins by dt^2 g, which the iterations would first have to undo.
+    """
+    damp = 1.0 / (1.0 + damping * dt)
+    for p in prange(x.shape[0]):
+        w = inv_mass[p]
+        if w == 0.0:
+            for k in range(3):
+                x_hat[p, k] = x_start[p, k] = x[p, k]
+            continue
+        fx, fy, fz = 0.0, 0.0, 0.0
+        if force_kind.shape[0]:
+            fx, fy, fz = external_force(p, x, v, t, triangles, vertex_triangle_offset, vertex_triangle,
+                                        force_kind, force_params, force_gusts)  # fmt: skip
+        x_hat[p, 0] = x[p, 0] + (dt * v[p, 0] + dt * dt * (gravity[0] + w * fx)) * damp
+        x_hat[p, 1] = x[p, 1] + (dt * v[p, 1] + dt * dt * (gravity[1] + w * fy)) * damp
+        x_hat[p, 2] = x[p, 2] + (dt * v[p, 2] + dt * dt * (gravity[2] + w * fz)) * damp
+        for k in range(3):
+            x_start[p, k] = x[p, k] + dt * v[p, k] * damp

@@ -5,13 +5,13 @@ from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 from scipy.sparse.linalg import splu
 
 from clothsim.sim.collision import CollisionPass
 from clothsim.sim.contacts import finish_step
 from clothsim.sim.elastic import elastic_energy, elastic_forces
-from clothsim.sim.forces import external_force
+from clothsim.sim.forces import inertial_prediction
 from clothsim.sim.hessian import assemble, block_multiply, block_pattern, to_scipy
 from clothsim.sim.model import Model
 from clothsim.sim.residual import DEFAULT_TOLERANCE, ConvergenceTally, check_convergence_settings, weight_norm
@@ -88,13 +88,9 @@ class SolverImplicitEuler:
         x_hat, x, gradient, direction = work["x_hat"], state_out.x, work["gradient"], work["direction"]
         inertia, free = work["inertia"], work["free"]
         np.multiply(model.mass, (1.0 + model.damping * dt) / (dt * dt), out=inertia)
-        _predict(state_in.x, state_in.v, x_hat, model.inv_mass, model.gravity, model.triangles,
-                 model.vertex_triangle_offset, model.vertex_triangle, model.force_kind, model.force_params,
-                 model.force_gusts, model.damping, state_in.t, dt)  # fmt: skip
-        # Newton starts from the inertial step without gravity: x_hat itself strains the cloth next to its
-        # pins by dt^2 g, which the Newton iterations would first have to undo
-        np.multiply(state_in.v, dt / (1.0 + model.damping * dt), out=x)
-        x += state_in.x
+        inertial_prediction(state_in.x, state_in.v, x_hat, x, model.inv_mass, model.gravity, model.triangles,
+                            model.vertex_triangle_offset, model.vertex_triangle, model.force_kind, model.force_params,
+                            model.force_gusts, model.damping, state_in.t, dt)  # fmt: skip
         scale = work["weight"]
         potential = self._potential(model, x, x_hat, inertia)
         cap = self.iterations or self.max_iterations
@@ -208,26 +204,6 @@ class SolverImplicitEuler:
                         weight=weight_norm(model), **{name: np.zeros(shape) for name in
                         ("x_hat", "gradient", "direction", "force", "trial", "r", "z", "p", "q")})  # fmt: skip
         return work
-
-
-@njit(cache=True, parallel=True)
-def _predict(x, v, x_hat, inv_mass, gravity, triangles, vertex_triangle_offset, vertex_triangle,
-             force_kind, force_params, force_gusts, damping, t, dt):  # fmt: skip
-    """x_hat = x + (dt v + dt^2 (g + f_ext / m)) / (1 + c dt); pinned particles stay."""
-    damp = 1.0 / (1.0 + damping * dt)
-    for p in prange(x.shape[0]):
-        w = inv_mass[p]
-        if w == 0.0:
-            for k in range(3):
-                x_hat[p, k] = x[p, k]
-            continue
-        fx, fy, fz = 0.0, 0.0, 0.0
-        if force_kind.shape[0]:
-            fx, fy, fz = external_force(p, x, v, t, triangles, vertex_triangle_offset, vertex_triangle,
-                                        force_kind, force_params, force_gusts)  # fmt: skip
-        x_hat[p, 0] = x[p, 0] + (dt * v[p, 0] + dt * dt * (gravity[0] + w * fx)) * damp
-        x_hat[p, 1] = x[p, 1] + (dt * v[p, 1] + dt * dt * (gravity[1] + w * fy)) * damp
-        x_hat[p, 2] = x[p, 2] + (dt * v[p, 2] + dt * dt * (gravity[2] + w * fz)) * damp
 
 
 @njit(cache=True)

@@ -11,7 +11,7 @@ from clothsim.sim.bending import bend_vector
 from clothsim.sim.collision import CollisionPass
 from clothsim.sim.contacts import finish_step
 from clothsim.sim.elastic import corner_row
-from clothsim.sim.forces import external_force
+from clothsim.sim.forces import inertial_prediction
 from clothsim.sim.hessian import tensile_part
 from clothsim.sim.membrane import deformation_gradient, green_strain, membrane_stress, strain_gradient_row
 from clothsim.sim.model import Model
@@ -105,9 +105,9 @@ class SolverVBD:
         update_collider_poses(model, state_out)
         x, x_hat, inertia, force = state_out.x, work["x_hat"], work["inertia"], work["force"]
         np.multiply(model.mass, (1.0 + model.damping * dt) / (dt * dt), out=inertia)
-        _predict(state_in.x, state_in.v, x_hat, x, model.inv_mass, model.gravity, model.triangles,
-                 model.vertex_triangle_offset, model.vertex_triangle, model.force_kind, model.force_params,
-                 model.force_gusts, model.damping, state_in.t, dt)  # fmt: skip
+        inertial_prediction(state_in.x, state_in.v, x_hat, x, model.inv_mass, model.gravity, model.triangles,
+                            model.vertex_triangle_offset, model.vertex_triangle, model.force_kind, model.force_params,
+                            model.force_gusts, model.damping, state_in.t, dt)  # fmt: skip
         sweep = _sweeps_serial if model.particle_count < SERIAL_BELOW else _sweeps_parallel
         arguments = (
             x, x_hat, inertia, work["order"], work["offsets"],
@@ -242,31 +242,6 @@ def _greedy_vertex_colours(offset, neighbour, count):
             chosen += 1
         colour[p] = chosen
     return colour
-
-
-@njit(cache=True, parallel=True)
-def _predict(x, v, x_hat, x_start, inv_mass, gravity, triangles, vertex_triangle_offset, vertex_triangle,
-             force_kind, force_params, force_gusts, damping, t, dt):  # fmt: skip
-    """x_hat = x + (dt v + dt^2 (g + f_ext / m)) / (1 + c dt) and the sweeps' start x + dt v / (1 + c dt) [m].
-
-    Pinned particles stay where they are in both.
-    """
-    damp = 1.0 / (1.0 + damping * dt)
-    for p in prange(x.shape[0]):
-        w = inv_mass[p]
-        if w == 0.0:
-            for k in range(3):
-                x_hat[p, k] = x_start[p, k] = x[p, k]
-            continue
-        fx, fy, fz = 0.0, 0.0, 0.0
-        if force_kind.shape[0]:
-            fx, fy, fz = external_force(p, x, v, t, triangles, vertex_triangle_offset, vertex_triangle,
-                                        force_kind, force_params, force_gusts)  # fmt: skip
-        x_hat[p, 0] = x[p, 0] + (dt * v[p, 0] + dt * dt * (gravity[0] + w * fx)) * damp
-        x_hat[p, 1] = x[p, 1] + (dt * v[p, 1] + dt * dt * (gravity[1] + w * fy)) * damp
-        x_hat[p, 2] = x[p, 2] + (dt * v[p, 2] + dt * dt * (gravity[2] + w * fz)) * damp
-        for k in range(3):
-            x_start[p, k] = x[p, k] + dt * v[p, k] * damp
 
 
 @njit(cache=True, inline="always")
