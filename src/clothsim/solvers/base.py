@@ -24,6 +24,8 @@ Rules for writing a new solver:
 9. An iterative solver (a step that sweeps or iterates to a tolerance) has ``iterations`` (None: auto),
    ``tolerance`` and ``max_iterations``, stops on ``clothsim.sim.residual.potential_residual`` (one
    definition for all), and reports through ``convergence(model)`` (a ``ConvergenceTally``'s ``take``).
+10. A solver that keeps work between steps (implicit_euler's factors) drops it in ``begin_frame()``, which
+    ``simulate`` calls at each frame's start: a run resumed at a frame then repeats the unbroken one bit for bit.
 """
 
 from typing import ClassVar, Protocol
