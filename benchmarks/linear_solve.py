@@ -44,7 +44,8 @@ def main() -> None:
         rhs = np.ones(3 * int(free.sum()))
         solving, _ = best_of_three(lambda: factors.solve(rhs))
         budget = 1000 / 60 / (10.0 if n <= 32 else 1.0)
-        print(f"| {n} | {rhs.size:,} | {assembly * 1e3:.1f} | {factoring * 1e3:.0f} | {solving * 1e3:.2f} | {budget:.2f} |")
+        print(f"| {n} | {rhs.size:,} | {assembly * 1e3:.1f} | {factoring * 1e3:.0f} | {solving * 1e3:.2f} | "
+              f"{budget:.2f} |")
 
 
 if __name__ == "__main__":

@@ -328,7 +328,8 @@ def _paths_within(offset, neighbour, x, reach, distance, queue, sizes, row_offse
                 i += 1
                 for k in range(offset[p], offset[p + 1]):
                     q = neighbour[k]
-                    d = dist[p] + np.sqrt((x[q, 0] - x[p, 0]) ** 2 + (x[q, 1] - x[p, 1]) ** 2 + (x[q, 2] - x[p, 2]) ** 2)
+                    dx, dy, dz = x[q, 0] - x[p, 0], x[q, 1] - x[p, 1], x[q, 2] - x[p, 2]
+                    d = dist[p] + np.sqrt(dx * dx + dy * dy + dz * dz)
                     if d <= reach and d < dist[q]:
                         if dist[q] == np.inf:
                             seen[found] = q

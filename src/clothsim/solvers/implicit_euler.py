@@ -199,8 +199,9 @@ class SolverImplicitEuler:
             pattern = block_pattern(model)
             shape = (model.particle_count, 3)
             work.update(model=model, pattern=pattern, values=np.zeros((pattern.block_count, 3, 3)),
-                        block_inverse=np.zeros((model.particle_count, 3, 3)), free=model.inv_mass > 0.0, pinned=model.inv_mass == 0.0,
-                        last_residual=0.0, direct=False, factors=None, inertia=np.zeros(model.particle_count),
+                        block_inverse=np.zeros((model.particle_count, 3, 3)), free=model.inv_mass > 0.0,
+                        pinned=model.inv_mass == 0.0, last_residual=0.0, direct=False, factors=None,
+                        inertia=np.zeros(model.particle_count),
                         weight=weight_norm(model), **{name: np.zeros(shape) for name in
                         ("x_hat", "gradient", "direction", "force", "trial", "r", "z", "p", "q")})  # fmt: skip
         return work
