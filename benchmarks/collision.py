@@ -5,7 +5,9 @@ Prints, in one run: (1) steps/s of the default scene (xpbd, continuum) at N x N 
 default scene as shipped (sphere) and the contact scenes (crumple: a heap, every layer in contact;
 torus_drop: a body and a heap), measured over their whole runs, with how often the pair list was made;
 (3) a strip finer than its thickness (1.1 mm edges, 3 mm) that never meets itself, off against on, and the
-largest distance between the two runs' final positions (zero: self-collision left it alone).
+largest distance between the two runs' final positions (zero: self-collision left it alone); (4) the table
+at 64 x 64 and 128 x 128 (box edges against the cloth's triangles): steps/s, collision share, triangles pushed
+off an edge at a frame's last step (mean), and the most box edges crossing the cloth in any frame (exact test; zero).
 Run: ``.venv/bin/python benchmarks/collision.py``.
 """
 
@@ -15,6 +17,7 @@ import numpy as np
 
 from clothsim.io.scene import load_scene, validate_scene
 from clothsim.run import build_simulation
+from clothsim.sim.feature_contact import count_feature_crossings
 from clothsim.sim.simulate import simulate
 
 
@@ -72,6 +75,28 @@ def main() -> None:
     gap = float(np.abs(state.x - alone.x).max())
     print(f"\nfine strip (1.1 mm edges, 3 mm thick): off {off:,.0f} steps/s, on {on:,.0f} ({on / off:.2f}x), "
           f"collision share {share:.0%}, {lists:.1f} lists per 100 steps, final positions {gap:.1e} m apart")
+    print("\ntable (box edges)   steps/s   collision share   edge contacts at a frame   most edges crossing")
+    for n, frames in ((64, 149), (128, 60)):
+        print(f"{n:>3d} x {n:<14d}" + table_edges(n, frames))
+
+
+def table_edges(n: int, frames: int) -> str:
+    """The table at n x n over ``frames`` frames after the first, counting box edges crossing the cloth."""
+    sim = build_simulation(load_scene("table", [f"cloth.resolution=[{n}, {n}]", f"output.frames={frames + 1}"]))
+    collisions = sim.solver.collisions
+    run = simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
+                   frame_count=frames + 1)  # fmt: skip
+    next(run)  # compile or load the kernels
+    collisions.take_seconds()
+    wall = contacts = crossings = 0
+    start = time.perf_counter()
+    for state in run:
+        wall += time.perf_counter() - start
+        contacts += collisions.feature_contacts  # at the frame's last step
+        crossings = max(crossings, count_feature_crossings(sim.model, state.x, state.collider_pose))
+        start = time.perf_counter()
+    seconds, steps = collisions.take_seconds()
+    return f"{steps / wall:>8,.0f}{seconds / wall:>18.0%}{contacts / frames:>27.1f}{crossings:>22d}"
 
 
 if __name__ == "__main__":

@@ -16,10 +16,12 @@ from scipy.optimize import minimize
 from scipy.spatial.transform import Rotation
 
 from clothsim.geometry.proximity import (
+    count_segment_crossings,
     count_self_intersections,
     intersecting_triangle_pairs,
     point_triangle_closest,
     segment_segment_closest,
+    segment_triangle_closest,
     triangles_intersect,
 )
 
@@ -278,6 +280,50 @@ def test_segments_zero_length():
     assert d2 == pytest.approx(float((p - q0) @ (p - q0)), rel=1e-15)
     d2, s, t = check_segments(p, p, p, p)
     assert d2 == 0.0
+
+
+# --------------------------------------------------------------------------- segment-triangle
+
+
+def sampled_segment_triangle(p0, p1, a, b, c, n=400):
+    """Squared distance from a dense sample of the segment to the triangle (an upper bound)."""
+    return min(reference_point_triangle(p0 + s * (p1 - p0), a, b, c) for s in np.linspace(0.0, 1.0, n + 1))
+
+
+def check_segment_triangle(p0, p1, a, b, c):
+    d2, s, wa, wb, wc = segment_triangle_closest(*p0, *p1, *a, *b, *c)
+    assert 0.0 <= s <= 1.0 and min(wa, wb, wc) >= 0.0 and abs(wa + wb + wc - 1.0) <= 1e-12
+    gap = p0 + s * (p1 - p0) - (wa * a + wb * b + wc * c)
+    assert abs(float(gap @ gap) - d2) <= 1e-12  # the parameters name the distance
+    assert d2 <= sampled_segment_triangle(p0, p1, a, b, c) + 1e-12
+    return d2
+
+
+def test_segment_triangle_random_against_sampling():
+    for _ in range(60):
+        a, b, c = random_triangle()
+        p0, p1 = RNG.normal(size=3), RNG.normal(size=3)
+        check_segment_triangle(p0, p1, a, b, c)
+
+
+def test_segment_triangle_crossing_is_zero_and_misses_are_not():
+    a, b, c = (np.array(v, dtype=np.float64) for v in FLAT)
+    assert check_segment_triangle(np.array([0.0, 0.0, -1.0]), np.array([0.2, 0.1, 1.0]), a, b, c) == 0.0
+    # ending 1 mm short of the face, beside it, and parallel to it 1 mm above
+    short, above = np.array([0.0, 0.0, -1e-3]), np.array([-2.0, 0.0, 1e-3])
+    assert check_segment_triangle(np.array([0.0, 0.0, -1.0]), short, a, b, c) == pytest.approx(1e-6)
+    assert check_segment_triangle(np.array([1.5, 1.0, -1.0]), np.array([1.5, 1.0, 1.0]), a, b, c) > 0.0
+    assert check_segment_triangle(above, np.array([2.0, 0.0, 1e-3]), a, b, c) == pytest.approx(1e-6)
+
+
+def test_count_segment_crossings():
+    x = np.array(FLAT + [[0.0, 3.0, 0.0]])
+    triangles = np.array([[0, 1, 2], [2, 1, 3]])
+    a = np.array([[0.0, 0.0, -1.0], [0.0, 0.0, 0.5], [0.2, 1.2, -1.0], [5.0, 5.0, -1.0]])
+    b = np.array([[0.0, 0.0, 1.0], [0.0, 0.0, 2.0], [0.2, 1.2, 1.0], [5.0, 5.0, 1.0]])
+    # the first crosses triangle 0, the second stops above it, the third crosses triangle 1, the last misses
+    assert count_segment_crossings(x, triangles, a, b) == 2
+    assert count_segment_crossings(x, triangles, a[:1], b[:1]) == 1
 
 
 # --------------------------------------------------------------------------- triangle-triangle

@@ -1,11 +1,13 @@
-"""Every built-in scene, run in full with every dynamic solver: nothing enters a collider at any frame,
-nothing diverges, and each scene does what it is for (measured on the last frame unless stated)."""
+"""Every built-in scene, run in full with every dynamic solver: nothing enters a collider at any frame, no
+collider edge crosses the cloth, nothing diverges, and each scene does what it is for (measured on the last
+frame unless stated)."""
 
 import numpy as np
 import pytest
 
 from clothsim.io.scene import builtin_scenes, load_scene
 from clothsim.run import build_simulation
+from clothsim.sim.feature_contact import count_feature_crossings
 from clothsim.sim.simulate import simulate
 from clothsim.sim.textile import measure_drape
 from clothsim.solvers import SOLVERS
@@ -43,6 +45,8 @@ def run(scene_name, solver):
         for collider in sim.model.colliders:
             phi, _ = collider.signed_distance(frame.x, t=frame.t)
             assert phi.min() >= collider.thickness - 1e-6, f"{scene_name}: inside a collider at t = {frame.t}"
+        crossings = count_feature_crossings(sim.model, frame.x, frame.collider_pose)
+        assert crossings == 0, f"{scene_name}: {crossings} collider edges cross the cloth at t = {frame.t}"
     return sim.model, frames
 
 

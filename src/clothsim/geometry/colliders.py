@@ -15,6 +15,7 @@ from numba import njit, prange
 from clothsim.core.linalg import quaternion_from_matrix, rotation_between, rotation_matrix_xyz
 from clothsim.core.types import FloatArray, Vec3Array
 from clothsim.geometry import sdf
+from clothsim.geometry.collider_features import FEATURE_WIDTH, mesh_features, shape_features
 from clothsim.geometry.collider_meshes import collider_surface
 from clothsim.geometry.distance_field import DistanceField
 from clothsim.geometry.motion import (
@@ -92,6 +93,10 @@ class ColliderBase:
     def shape_params(self) -> FloatArray:
         """Return the shape's parameters for ``shape_sdf``, shape (COLLIDER_PARAM_WIDTH,)."""
         raise NotImplementedError
+
+    def features(self) -> FloatArray:
+        """Return the shape's convex edges in its frame (``clothsim.geometry.collider_features``)."""
+        return shape_features(self.kind, self.shape_params())
 
     def field_data(self) -> FloatArray:
         """Return the extra samples the shape reads (a distance field), flattened; empty for analytic shapes."""
@@ -255,6 +260,9 @@ class ColliderMesh(ColliderBase):
     def field_data(self):
         return f_order(self.field.values)
 
+    def features(self):
+        return mesh_features(self.vertices, self.triangles, self.field.signed)
+
     def surface(self) -> tuple[np.ndarray, np.ndarray]:
         return self.vertices, self.triangles
 
@@ -287,6 +295,8 @@ class PackedColliders:
     keyframes: FloatArray  # (K, KEYFRAME_WIDTH)
     thickness: FloatArray  # (C,) [m]
     friction: FloatArray  # (C, 2) static and kinetic [-]
+    feature_offset: np.ndarray  # (C + 1,) int32: collider c's features are rows feature_offset[c]:[c + 1]
+    features: FloatArray  # (F, FEATURE_WIDTH) every collider's convex edges in its frame
 
 
 def pack_colliders(colliders: tuple[ColliderBase, ...]) -> PackedColliders:
@@ -296,6 +306,7 @@ def pack_colliders(colliders: tuple[ColliderBase, ...]) -> PackedColliders:
     rest_pose = np.zeros((count, 12))
     motion = np.zeros((count, MOTION_WIDTH))
     keyframes, data = [], []
+    features = [collider.features() for collider in colliders]
     offset = 0
     for c, collider in enumerate(colliders):
         params[c] = collider.shape_params()
@@ -323,6 +334,8 @@ def pack_colliders(colliders: tuple[ColliderBase, ...]) -> PackedColliders:
             [[c.friction, c.friction if c.kinetic_friction is None else c.kinetic_friction] for c in colliders],
             dtype=np.float64,
         ).reshape(-1, 2),
+        feature_offset=np.cumsum([0] + [len(f) for f in features]).astype(np.int32),
+        features=np.concatenate(features).reshape(-1, FEATURE_WIDTH) if features else np.zeros((0, FEATURE_WIDTH)),
     )
 
 

@@ -1,12 +1,13 @@
 """Exact proximity queries between triangle-mesh features, compiled.
 
-Closest points point-triangle and segment-segment, a triangle-triangle overlap test, and the list of
-self-intersecting triangle pairs of a mesh (uniform-grid broad phase). The closest-point kernels take
+Closest points point-triangle, segment-segment and segment-triangle, a triangle-triangle overlap test, the
+list of self-intersecting triangle pairs of a mesh (uniform-grid broad phase), and a count of segments crossing
+a mesh's triangles. The closest-point kernels take
 and return scalars so that they inline into other kernels; all arithmetic is float64.
 """
 
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 _SLIVER = 1e-8
 """Squared sine of a triangle's angle below which ``point_triangle_closest`` stops trusting the region
@@ -29,7 +30,7 @@ def _clamp01(value):
 
 
 @njit(cache=True, inline="always")
-def _point_segment(px, py, pz, ax, ay, az, bx, by, bz):
+def point_segment_closest(px, py, pz, ax, ay, az, bx, by, bz):
     """Return ``(distance_squared, t)`` from p to the segment a + t (b - a), t in [0, 1]."""
     ux, uy, uz = bx - ax, by - ay, bz - az
     length2 = ux * ux + uy * uy + uz * uz
@@ -43,12 +44,12 @@ def _point_segment(px, py, pz, ax, ay, az, bx, by, bz):
 @njit(cache=True, inline="always")
 def _point_triangle_edges(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz):
     """Closest point on the boundary of triangle abc: ``(distance_squared, wa, wb, wc)``."""
-    best, t = _point_segment(px, py, pz, ax, ay, az, bx, by, bz)
+    best, t = point_segment_closest(px, py, pz, ax, ay, az, bx, by, bz)
     wa, wb, wc = 1.0 - t, t, 0.0
-    d2, t = _point_segment(px, py, pz, bx, by, bz, cx, cy, cz)
+    d2, t = point_segment_closest(px, py, pz, bx, by, bz, cx, cy, cz)
     if d2 < best:
         best, wa, wb, wc = d2, 0.0, 1.0 - t, t
-    d2, t = _point_segment(px, py, pz, cx, cy, cz, ax, ay, az)
+    d2, t = point_segment_closest(px, py, pz, cx, cy, cz, ax, ay, az)
     if d2 < best:
         best, wa, wb, wc = d2, t, 0.0, 1.0 - t
     return best, wa, wb, wc
@@ -202,6 +203,48 @@ def segment_segment_closest(p0x, p0y, p0z, p1x, p1y, p1z, q0x, q0y, q0z, q1x, q1
         if d2 < best:
             best, s, t = d2, ss, tt
     return best, s, t
+
+
+@njit(cache=True, inline="always")
+def segment_triangle_closest(p0x, p0y, p0z, p1x, p1y, p1z, ax, ay, az, bx, by, bz, cx, cy, cz):
+    """Closest points of the segment p0 p1 and the closed triangle abc.
+
+    If the segment passes through the triangle (Moller-Trumbore), the crossing; otherwise the closest pair
+    involves an end of the segment or an edge of the triangle (both are convex), so the best of the two ends
+    against the triangle and the segment against the three edges.
+
+    Returns:
+        ``(distance_squared, s, wa, wb, wc)``: the squared distance [m^2] between ``p0 + s (p1 - p0)`` and the
+        triangle's point ``wa a + wb b + wc c``, s in [0, 1], the weights >= 0 summing to 1.
+    """
+    ux, uy, uz = p1x - p0x, p1y - p0y, p1z - p0z
+    e1x, e1y, e1z = bx - ax, by - ay, bz - az
+    e2x, e2y, e2z = cx - ax, cy - ay, cz - az
+    hx, hy, hz = uy * e2z - uz * e2y, uz * e2x - ux * e2z, ux * e2y - uy * e2x
+    det = e1x * hx + e1y * hy + e1z * hz
+    if det != 0.0:
+        rx, ry, rz = p0x - ax, p0y - ay, p0z - az
+        wb = (rx * hx + ry * hy + rz * hz) / det
+        qx, qy, qz = ry * e1z - rz * e1y, rz * e1x - rx * e1z, rx * e1y - ry * e1x
+        wc = (ux * qx + uy * qy + uz * qz) / det
+        s = (e2x * qx + e2y * qy + e2z * qz) / det
+        if wb >= 0.0 and wc >= 0.0 and wb + wc <= 1.0 and 0.0 <= s <= 1.0:
+            return 0.0, s, 1.0 - wb - wc, wb, wc
+    best, wa, wb, wc = point_triangle_closest(p0x, p0y, p0z, ax, ay, az, bx, by, bz, cx, cy, cz)
+    s = 0.0
+    d2, va, vb, vc = point_triangle_closest(p1x, p1y, p1z, ax, ay, az, bx, by, bz, cx, cy, cz)
+    if d2 < best:
+        best, s, wa, wb, wc = d2, 1.0, va, vb, vc
+    d2, ss, t = segment_segment_closest(p0x, p0y, p0z, p1x, p1y, p1z, ax, ay, az, bx, by, bz)
+    if d2 < best:
+        best, s, wa, wb, wc = d2, ss, 1.0 - t, t, 0.0
+    d2, ss, t = segment_segment_closest(p0x, p0y, p0z, p1x, p1y, p1z, bx, by, bz, cx, cy, cz)
+    if d2 < best:
+        best, s, wa, wb, wc = d2, ss, 0.0, 1.0 - t, t
+    d2, ss, t = segment_segment_closest(p0x, p0y, p0z, p1x, p1y, p1z, cx, cy, cz, ax, ay, az)
+    if d2 < best:
+        best, s, wa, wb, wc = d2, ss, t, 0.0, 1.0 - t
+    return best, s, wa, wb, wc
 
 
 @njit(cache=True, inline="always")
@@ -665,3 +708,37 @@ def intersecting_triangle_pairs(x: np.ndarray, triangles: np.ndarray) -> np.ndar
 def count_self_intersections(x: np.ndarray, triangles: np.ndarray) -> int:
     """Number of intersecting triangle pairs that share no vertex (see ``intersecting_triangle_pairs``)."""
     return len(intersecting_triangle_pairs(x, triangles))
+
+
+def count_segment_crossings(x: np.ndarray, triangles: np.ndarray, a: np.ndarray, b: np.ndarray) -> int:
+    """Number of (segment, triangle) pairs where the closed segment ``a[k] b[k]`` meets the closed triangle.
+
+    Args:
+        x: Vertex positions, shape (N, 3) [m].
+        triangles: Vertex indices, shape (T, 3).
+        a, b: The segments' ends, shape (S, 3) [m].
+    """
+    x = np.ascontiguousarray(x, dtype=np.float64).reshape(-1, 3)
+    triangles = np.ascontiguousarray(triangles, dtype=np.int64).reshape(-1, 3)
+    a = np.ascontiguousarray(a, dtype=np.float64).reshape(-1, 3)
+    b = np.ascontiguousarray(b, dtype=np.float64).reshape(-1, 3)
+    return int(_segment_crossings(x, triangles, a, b))
+
+
+@njit(cache=True, parallel=True)
+def _segment_crossings(x, triangles, a, b):
+    count = 0
+    for t in prange(triangles.shape[0]):
+        p0, p1, p2 = x[triangles[t, 0]], x[triangles[t, 1]], x[triangles[t, 2]]
+        nx, ny, nz, scale = _normal(p0, p1, p2)
+        if nx * nx + ny * ny + nz * nz <= _DEGENERATE * scale:
+            continue
+        for k in range(a.shape[0]):
+            outside = False
+            for axis in range(3):
+                low = min(p0[axis], p1[axis], p2[axis])
+                high = max(p0[axis], p1[axis], p2[axis])
+                outside |= max(a[k, axis], b[k, axis]) < low or min(a[k, axis], b[k, axis]) > high
+            if not outside and _segment_triangle_intersect(a[k], b[k], p0, p1, p2, nx, ny, nz, 0.0):
+                count += 1
+    return count

@@ -1,8 +1,10 @@
-"""The contacts every solver resolves after its own step: rigid bodies, cloth against bodies, cloth against itself."""
+"""The contacts every solver resolves after its own step: rigid bodies, cloth against bodies, cloth triangles
+against collider edges, cloth against itself."""
 
 import time
 
 from clothsim.sim.bodies import advance_bodies, body_poses, collide_bodies, couple_cloth, yield_bodies
+from clothsim.sim.feature_contact import FeatureContactWorkspace, resolve_feature_contacts
 from clothsim.sim.model import Model
 from clothsim.sim.self_collision import SAFE_FRACTION, SEARCH_CAP, SelfCollisionWorkspace, resolve_self_collisions
 from clothsim.sim.state import State
@@ -12,15 +14,17 @@ class CollisionPass:
     """Moves the bodies and resolves the contacts between bodies, colliders and cloth, after a solver's step.
 
     Order within a step: the bodies move freely and are resolved against the colliders and each other
-    (``clothsim.sim.bodies``); the cloth's step is then resolved against the bodies, both ways; then the
-    cloth against itself (``clothsim.sim.self_collision``), whose step bound must see every other move;
-    last, a body the bound kept a particle from following gives way (``yield_bodies``).
+    (``clothsim.sim.bodies``); the cloth's step is then resolved against the bodies, both ways; then its
+    triangles against the colliders' edges (``clothsim.sim.feature_contact``); then the cloth against itself
+    (``clothsim.sim.self_collision``), whose step bound must see every other move; last, a body the bound kept
+    a particle from following gives way (``yield_bodies``).
 
     Attributes:
         self_contacts: Pairs of cloth features closer than the thickness in the last step.
         self_pairs: Feature pairs in the self-collision list at the last step.
         self_rebuilds: Times the list was made since the last ``take_self_counts``.
         self_held: Most particles whose step the self-collision bound shortened in one step, since then.
+        feature_contacts: Cloth triangles pushed off a collider's edge in the last step.
         body_contacts: Contact points of bodies with colliders and each other in the last step.
         cloth_body_contacts: Cloth particles touching a body in the last step.
         capped: Most particles the self-collision speed cap held back in one step since the last ``runaway``.
@@ -31,7 +35,8 @@ class CollisionPass:
     def __init__(self) -> None:
         self._model: Model | None = None
         self._self_work: SelfCollisionWorkspace | None = None
-        self.self_contacts = self.body_contacts = self.cloth_body_contacts = 0
+        self._feature_work: FeatureContactWorkspace | None = None
+        self.self_contacts = self.body_contacts = self.cloth_body_contacts = self.feature_contacts = 0
         self.self_pairs = self.self_rebuilds = self.self_held = 0
         self.seconds, self.steps = 0.0, 0
         self.capped = 0
@@ -54,9 +59,17 @@ class CollisionPass:
                 state_out.bodies_v, state_out.bodies_w, state_in.body_pose, state_out.body_pose, model.body_kind,
                 model.body_params, model.collider_data, model.body_mass, model.body_inertia, model.body_friction, dt,
             )  # fmt: skip
+        if self._model is not model:
+            self._model, self._self_work, self._feature_work = model, None, None
+        if len(model.collider_features):
+            if self._feature_work is None:
+                self._feature_work = FeatureContactWorkspace(model)
+            resolve_feature_contacts(model, state_in.x, state_out.x, state_out.v, state_in.collider_pose,
+                                     state_out.collider_pose, self._feature_work, dynamic=dynamic)  # fmt: skip
+            self.feature_contacts = self._feature_work.contacts
         if model.self_collision:
-            if self._model is not model:
-                self._model, self._self_work = model, SelfCollisionWorkspace(model.particle_count, model.triangle_count)
+            if self._self_work is None:
+                self._self_work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
             work, lists = self._self_work, self._self_work.lists
             resolve_self_collisions(model, state_in.x, state_out.x, state_out.v, dt, work, dynamic=dynamic,
                                     collider_pose=state_out.collider_pose)  # fmt: skip

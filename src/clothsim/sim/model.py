@@ -67,6 +67,10 @@ class Model:
         collider_keyframes: Keyframes of every collider, shape (K, KEYFRAME_WIDTH).
         collider_thickness: Contact offsets [m], shape (collider_count,).
         collider_friction: Static and kinetic Coulomb coefficients [-], shape (collider_count, 2).
+        collider_feature_offset: Collider c's convex edges are rows ``[offset[c], offset[c + 1])`` of
+            ``collider_features``, shape (collider_count + 1,), int32.
+        collider_features: Every collider's convex edges in its frame (``clothsim.geometry.collider_features``),
+            shape (F, FEATURE_WIDTH) [m].
         forces: The external forces.
         force_kind: Kind of each force (``clothsim.sim.forces``), shape (force_count,), int32.
         force_params: Packed parameters, shape (force_count, FORCE_PARAM_WIDTH).
@@ -130,6 +134,8 @@ class Model:
     collider_keyframes: FloatArray
     collider_thickness: FloatArray
     collider_friction: FloatArray
+    collider_feature_offset: IndexArray
+    collider_features: FloatArray
     forces: tuple[Force, ...]
     force_kind: IndexArray
     force_params: FloatArray
@@ -300,6 +306,8 @@ def build_model(
         collider_keyframes=frozen(packed.keyframes, np.float64),
         collider_thickness=frozen(packed.thickness, np.float64),
         collider_friction=frozen(packed.friction, np.float64),
+        collider_feature_offset=frozen(packed.feature_offset, np.int32),
+        collider_features=frozen(packed.features, np.float64),
         forces=tuple(forces),
         force_kind=frozen(force_kind, np.int32),
         force_params=frozen(force_params, np.float64),
