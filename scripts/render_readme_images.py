@@ -1,5 +1,7 @@
-"""Run every built-in scene and render its last frame into docs/images/<scene>.png for the README."""
+"""Run every built-in scene (or those named on the command line) and render its last frame into
+docs/images/<scene>.png for the README."""
 
+import sys
 import tempfile
 from pathlib import Path
 
@@ -16,7 +18,7 @@ VIEWS = {"flag": (-100.0, 12.0), "curtain": (-120.0, 12.0), "hanging": (-100.0, 
 
 def main() -> None:
     IMAGES.mkdir(parents=True, exist_ok=True)
-    for name in builtin_scenes():
+    for name in sys.argv[1:] or builtin_scenes():
         with tempfile.TemporaryDirectory() as out:
             scene = load_scene(name, ["output.formats=[]"])
             run_scene(scene, out)

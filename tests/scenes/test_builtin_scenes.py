@@ -76,7 +76,9 @@ def check_table(model, frames):
     top = model.colliders[0]
     assert center[2] == pytest.approx(0.75 + top.thickness, abs=0.005)  # flat on the top
     assert x[:, 2].min() < 0.5  # hanging over the edges
-    assert corners[:, 2].mean() < mids[:, 2].mean() - 0.03  # the corners fall lower, in folds
+    # the corners fall lower, in folds: 2.5 cm below the mid-edges with symplectic Euler at the 2 mm offset, the
+    # box edges kept off the triangles (6.6 cm at 6 mm with the edges cutting them; the folds vary with both)
+    assert corners[:, 2].mean() < mids[:, 2].mean() - 0.015
     on_top = (np.abs(x[:, 0]) < 0.45) & (np.abs(x[:, 1]) < 0.45)
     assert np.all(x[on_top, 2] > 0.75)
     assert kinetic_energy(model, frames[-1]) < SETTLED

@@ -13,8 +13,11 @@ collider's thickness from every feature segment, in the collider's frame at the 
 - a push moves the triangle's corners by their weights at p times their inverse masses (the collider does
   not move), Gauss-Seidel over the pairs for ``FEATURE_ITERATIONS`` sweeps, with Coulomb friction taking up
   to the collider's kinetic coefficient times the push from the tangential motion of p relative to the
-  collider's surface over the step; a dynamic solver's velocity at p loses its part towards the feature (relative
-  to the collider's surface, with Coulomb friction), as a particle's does on a face; the push itself adds none.
+  collider's surface over the step. With equal masses a free triangle's corners move at most 1.4 times the
+  push; one whose pinned corners would make a free corner swing more than ``FEATURE_LEVER`` times the push
+  is left to its pins (a cloth clamped right at an edge, as in the Cusick test, bends there);
+- a dynamic solver's velocity at p loses its part towards the feature (relative to the collider's surface,
+  with Coulomb friction), as a particle's does on a face; the push itself adds none.
 
 Checking the step's end is enough: outside a solid is well defined, so a triangle out of it at the end of the
 step is out of it, whatever it crossed on the way (its particles were swept, and cannot have crossed).
@@ -35,6 +38,7 @@ from clothsim.geometry.proximity import count_segment_crossings, point_segment_c
 FEATURE_ITERATIONS = 4  # Gauss-Seidel sweeps over the triangle-feature pairs
 FEATURE_SLACK = 0.01  # pairs closer than the thickness by less than this fraction of it are left alone
 STRETCH = 1.5  # the hash's cells allow triangles this many times their longest rest edge
+FEATURE_LEVER = 4.0  # a pair whose push would move a corner more than this many times the push is left alone
 
 
 class FeatureContactWorkspace:
@@ -254,9 +258,26 @@ def _overlaps(feature, ax, ay, az, bx, by, bz, cx, cy, cz, pad):
 
 
 @njit(cache=True, inline="always")
+def _beyond_a_face(feature, ax, ay, az, bx, by, bz, cx, cy, cz, clearance):
+    """Whether the triangle's corners all lie ``clearance`` [m] or more outside one of the two faces' planes, which
+    hold the edge: then so does the whole triangle, clear of the edge and of the solid beside it. A sheet resting on
+    a face, level with its edges, settles here without the exact test."""
+    for k in (6, 9):
+        nx, ny, nz = feature[k], feature[k + 1], feature[k + 2]
+        least = min((ax - feature[0]) * nx + (ay - feature[1]) * ny + (az - feature[2]) * nz,
+                    (bx - feature[0]) * nx + (by - feature[1]) * ny + (bz - feature[2]) * nz,
+                    (cx - feature[0]) * nx + (cy - feature[1]) * ny + (cz - feature[2]) * nz)  # fmt: skip
+        if least >= clearance:
+            return True
+    return False
+
+
+@njit(cache=True, inline="always")
 def _too_close(feature, thickness, ax, ay, az, bx, by, bz, cx, cy, cz):
+    limit = (1.0 - FEATURE_SLACK) * thickness
     return (_overlaps(feature, ax, ay, az, bx, by, bz, cx, cy, cz, thickness)
-            and _gap(feature, ax, ay, az, bx, by, bz, cx, cy, cz)[0] < (1.0 - FEATURE_SLACK) * thickness)  # fmt: skip
+            and not _beyond_a_face(feature, ax, ay, az, bx, by, bz, cx, cy, cz, limit)
+            and _gap(feature, ax, ay, az, bx, by, bz, cx, cy, cz)[0] < limit)  # fmt: skip
 
 
 @njit(cache=True, inline="always")
@@ -329,8 +350,8 @@ def _push_off(pairs, triangles, x_in, x, v, inv_mass, pose_in, pose_out, thickne
             i0, i1, i2 = triangles[t, 0], triangles[t, 1], triangles[t, 2]
             w0, w1, w2 = inv_mass[i0], inv_mass[i1], inv_mass[i2]
             weight = wa * wa * w0 + wb * wb * w1 + wc * wc * w2
-            if weight == 0.0:
-                continue
+            if weight == 0.0 or max(wa * w0, wb * w1, wc * w2) > FEATURE_LEVER * weight:
+                continue  # held by its pins: clearing p would swing a free corner many times the push
             pushed += sweep == 0
             nx, ny, nz = to_world_direction(pose_out[c], nx, ny, nz)
             push = thickness[c] - gap
