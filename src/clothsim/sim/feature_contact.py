@@ -15,7 +15,9 @@ collider's thickness from every feature segment, in the collider's frame at the 
   to the collider's kinetic coefficient times the push from the tangential motion of p relative to the
   collider's surface over the step. With equal masses a free triangle's corners move at most 1.4 times the
   push; one whose pinned corners would make a free corner swing more than ``FEATURE_LEVER`` times the push
-  is left to its pins (a cloth clamped right at an edge, as in the Cusick test, bends there);
+  is left to its pins (a cloth clamped right at an edge, as in the Cusick test, bends there). A moved corner
+  is then projected off every collider's offset surface (``project_out``): a push along p - q may point into
+  a face for a corner across the edge from p;
 - a dynamic solver's velocity at p loses its part towards the feature (relative to the collider's surface,
   with Coulomb friction), as a particle's does on a face; the push itself adds none.
 
@@ -34,6 +36,7 @@ from numba import njit, prange
 
 from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
 from clothsim.geometry.proximity import count_segment_crossings, point_segment_closest, segment_triangle_closest
+from clothsim.sim.contacts import project_out
 
 FEATURE_ITERATIONS = 4  # Gauss-Seidel sweeps over the triangle-feature pairs
 FEATURE_SLACK = 0.01  # pairs closer than the thickness by less than this fraction of it are left alone
@@ -143,8 +146,9 @@ def resolve_feature_contacts(model, x_in, x_out, v_out, pose_in, pose_out, work:
         work.pairs = np.zeros((int(1.5 * total) + 1, 2), dtype=np.int32)
     _near_features(*args, work.pairs, True)
     work.contacts = _push_off(work.pairs[:total], model.triangles, x_in, x_out, v_out, model.inv_mass, pose_in,
-                              pose_out, model.collider_thickness, model.collider_friction, work.features,
-                              work.feature_collider, dynamic)  # fmt: skip
+                              pose_out, model.collider_kind, model.collider_params, model.collider_data,
+                              model.collider_thickness, model.collider_friction, work.features, work.feature_collider,
+                              dynamic)  # fmt: skip
 
 
 @njit(cache=True)
@@ -335,8 +339,8 @@ def _near_features(triangles, x, pose, thickness, has_features, features, featur
 
 
 @njit(cache=True)
-def _push_off(pairs, triangles, x_in, x, v, inv_mass, pose_in, pose_out, thickness, friction, features,
-              feature_collider, dynamic):  # fmt: skip
+def _push_off(pairs, triangles, x_in, x, v, inv_mass, pose_in, pose_out, kind, params, data, thickness, friction,
+              features, feature_collider, dynamic):  # fmt: skip
     """Push each listed triangle off its feature (module docstring); return how many pairs were pushed."""
     pushed = 0
     for sweep in range(FEATURE_ITERATIONS):
@@ -370,9 +374,10 @@ def _push_off(pairs, triangles, x_in, x, v, inv_mass, pose_in, pose_out, thickne
             dx, dy, dz = (push * nx - removed * tx) / weight, (push * ny - removed * ty) / weight, (
                 push * nz - removed * tz) / weight  # fmt: skip
             for i, w, m in ((i0, wa, w0), (i1, wb, w1), (i2, wc, w2)):
-                x[i, 0] += w * m * dx
-                x[i, 1] += w * m * dy
-                x[i, 2] += w * m * dz
+                if m > 0.0:  # moved, then kept off every collider's offset surface as the particles are
+                    x[i, 0], x[i, 1], x[i, 2] = project_out(x[i, 0] + w * m * dx, x[i, 1] + w * m * dy,
+                                                            x[i, 2] + w * m * dz, kind, params, data, pose_out,
+                                                            thickness)  # fmt: skip
             if dynamic:
                 _stop_approach(v, i0, i1, i2, wa, wb, wc, w0, w1, w2, weight, pose_out[c], sx, sy, sz, nx, ny, nz,
                                friction[c])  # fmt: skip
