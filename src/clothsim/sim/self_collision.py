@@ -3,7 +3,7 @@
 After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
 
 0. Common motion: distances between features do not change when the whole cloth translates, so every
-   move below is taken relative to the cloth's mean move u over the step (``_common_move``; u = 0 when a
+   move below is taken relative to the cloth's mean move u over the step (``_mean_move``; u = 0 when a
    particle is pinned, which cannot follow it). A falling or thrown cloth costs what a resting one does.
    A clamp (step 5) pulls a particle towards ``x_in + u``; if that puts one held by a collider deeper into
    it, the pass is made again with u = 0, where a clamp pulls back along the particle's own step.
@@ -145,9 +145,7 @@ def resolve_self_collisions(
     ``v_out`` [m/s] gains ``dx / dt`` for every change dx when ``dynamic``. ``collider_pose``: the colliders'
     poses at the step's end (``State.collider_pose``), needed when the model has colliders.
     """
-    work.x_before[:] = x_out
-    _common_move(x_in, x_out, model.inv_mass, work.move)
-    clamped = _bounded_pass(model, x_in, x_out, v_out, dt, work, dynamic)
+    clamped = _bounded_pass(model, x_in, x_out, v_out, dt, work, dynamic, common=True)
     # a clamp pulls a particle towards x_in + u, which for a particle held by a collider may lie inside it:
     # then the pass is made again in the fixed frame, where a clamp pulls back along the particle's own step
     if clamped and work.move.any() and model.collider_kind.shape[0]:
@@ -157,27 +155,34 @@ def resolve_self_collisions(
                 v_out -= (x_out - work.x_before) / dt
             x_out[:] = work.x_before
             work.move[:] = 0.0
-            _bounded_pass(model, x_in, x_out, v_out, dt, work, dynamic)
+            _bounded_pass(model, x_in, x_out, v_out, dt, work, dynamic, common=False)
 
 
-def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorkspace, dynamic: bool) -> int:
-    """Steps 1-5 of the module docstring relative to ``work.move``; return how many particles the bound clamped."""
-    move = work.move
-    work.capped = _vertex_reach(x_in, x_out, move, model.inv_mass, REPULSION_REACH * model.thickness,
-                                SAFE_FRACTION * SEARCH_CAP * model.mean_edge_length, work.reach)  # fmt: skip
-    # the pair list stays valid while no pair outside it can have come within reach
-    if not work.listed or _list_expired(model.triangles, model.edges, x_in, work.x_listed, model.inv_mass, work.reach,
-                                        work.margin, work.drift_move, work.drift):  # fmt: skip
+def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorkspace, dynamic: bool,
+                  common: bool) -> int:  # fmt: skip
+    """Steps 1-5 of the module docstring relative to ``work.move`` (the common move u, found here when ``common``,
+    else kept); return how many particles the bound clamped."""
+    chunks = -(-work.pairs_found // CHUNK_PAIRS)
+    work.capped, expired, visits = _screen(
+        x_in, x_out, work.x_listed, model.inv_mass, model.edges, work.listed, REPULSION_REACH * model.thickness,
+        SAFE_FRACTION * SEARCH_CAP * model.mean_edge_length, work.margin, work.chunk_vertex_offset, work.chunk_vertex,
+        work.chunk_slack[:chunks], common, work.move, work.drift_move, work.reach, work.drift,
+    )  # fmt: skip
+    if expired:  # a pair outside the list may have come within reach: list again
         _list_margins(work.reach, LIST_MARGIN, model.thickness, work.margin)
         _list_pairs(model, x_in, work)
+        chunks = visits = -(-work.pairs_found // CHUNK_PAIRS)
+    work.contacts = work.held = 0
+    if visits == 0 and work.capped == 0:
+        return 0  # the common case: no chunk of the list can matter, and no step outran the cap
     pairs = work.pairs[: work.pairs_found]
-    chunks = -(-work.pairs_found // CHUNK_PAIRS)
     near = _near_pairs(pairs, model.triangles, model.edges, x_in, work.list_distance, work.one_layer, work.drift,
                        work.reach, REPULSION_SPAN * model.thickness, work.chunk_vertex_offset, work.chunk_vertex,
                        work.chunk_slack[:chunks], work.distance, work.flag, work.chunk_start, work.near)  # fmt: skip
-    work.contacts = work.held = 0
     if near == 0 and work.capped == 0:
         return 0  # no pair could close or be repelled, and no step outran the cap: nothing to move
+    work.x_before[:] = x_out
+    move = work.move
     bounds = (pairs, work.near[:near], model.triangles, model.edges, x_in, x_out, work.distance, work.reach,
               SAFE_FRACTION, work.bound, work.partial_bound)  # fmt: skip
     work.bound[:] = work.reach
@@ -372,11 +377,11 @@ def _mark_one_layer(pairs, triangles, edges, layer_offset, layer, x_rest, separa
         one_layer[k] = near
 
 
-@njit(cache=True, parallel=True)
-def _common_move(x_from, x_to, inv_mass, move):
+@njit(cache=True, inline="always")
+def _mean_move(x_from, x_to, inv_mass, move):
     """move = the mean displacement [m] of the free particles from x_from to x_to, or zero if a particle is pinned."""
     sx, sy, sz, free = 0.0, 0.0, 0.0, 0
-    for p in prange(x_from.shape[0]):
+    for p in range(x_from.shape[0]):
         if inv_mass[p] > 0.0:
             sx += x_to[p, 0] - x_from[p, 0]
             sy += x_to[p, 1] - x_from[p, 1]
@@ -403,39 +408,30 @@ def _feature_holds(margin, drift, reach, a, b, c):
     return room >= need
 
 
-@njit(cache=True, parallel=True)
-def _list_expired(triangles, edges, x, x_listed, inv_mass, reach, margin, u, drift):
-    """Whether a pair outside the list may have come within reach: a feature's drift since the list was made
-    (relative to the common drift u) plus its reach outgrew its margin. u and drift are scratch.
+@njit(cache=True)
+def _screen(x_in, x_out, x_listed, inv_mass, edges, listed, slack, cap, margin, chunk_vertex_offset, chunk_vertex,
+            chunk_slack, common, move, drift_move, reach, drift):  # fmt: skip
+    """The per-step screening, in one serial sweep (a parallel launch costs more than this at most sizes): return
+    ``(capped, expired, visits)``.
+
+    Finds ``move`` (the common move u over the step, only when ``common``); ``reach[p]``, how far [m] particle p
+    may move relative to u unless a pair bounds it (that move plus ``slack``, at most ``cap``; ``capped`` counts
+    the particles the cap held back); ``drift[p]``, its drift since the list was made relative to the common
+    drift ``drift_move``. ``expired``: the list was never made, or a pair outside it may have come within reach,
+    because a feature's drift plus its reach outgrew its margin. ``visits``: how many chunks of the list
+    ``_near_pairs`` must look into.
 
     Two features A, B not listed were farther apart than ``thickness + margin_A + margin_B`` (their pads); their
     distance shrank by at most ``drift_A + drift_B`` (weights summing to 1 on each side), and they matter this
     step only when closer than ``thickness + reach_A + reach_B``: then they could touch or cross (``_near_pairs``).
+    Vertices are checked, then edges (unless the least margin covers the largest drift plus the largest reach);
+    a triangle holds when its edges do (its largest drift and largest reach sit on one of its edges, whose
+    margin is at most the triangle's).
     """
-    _common_move(x_listed, x, inv_mass, u)
-    for p in prange(x.shape[0]):
-        dx, dy, dz = x[p, 0] - x_listed[p, 0] - u[0], x[p, 1] - x_listed[p, 1] - u[1], x[p, 2] - x_listed[p, 2] - u[2]
-        drift[p] = np.sqrt(dx * dx + dy * dy + dz * dz)
-    broken = 0
-    for p in prange(x.shape[0]):
-        broken += not _feature_holds(margin, drift, reach, p, p, p)
-    for t in prange(triangles.shape[0]):
-        broken += not _feature_holds(margin, drift, reach, triangles[t, 0], triangles[t, 1], triangles[t, 2])
-    for e in prange(edges.shape[0]):
-        a, b = edges[e, 0], edges[e, 1]
-        broken += not _feature_holds(margin, drift, reach, a, b, b)
-    return broken > 0
-
-
-@njit(cache=True, parallel=True)
-def _vertex_reach(x_in, x_out, move, inv_mass, slack, cap, reach):
-    """reach[p] = how far [m] particle p may move relative to ``move`` unless a pair bounds it: that move plus
-    ``slack``, <= ``cap``.
-
-    Returns how many particles the cap held back.
-    """
+    if common:
+        _mean_move(x_in, x_out, inv_mass, move)
     capped = 0
-    for p in prange(x_in.shape[0]):
+    for p in range(x_in.shape[0]):
         reach[p] = 0.0
         if inv_mass[p] > 0.0:
             dx = x_out[p, 0] - x_in[p, 0] - move[0]
@@ -443,9 +439,33 @@ def _vertex_reach(x_in, x_out, move, inv_mass, slack, cap, reach):
             dz = x_out[p, 2] - x_in[p, 2] - move[2]
             relative = np.sqrt(dx * dx + dy * dy + dz * dz)
             reach[p] = min(relative + slack, cap)
-            if relative > cap:
-                capped += 1
-    return capped
+            capped += relative > cap
+    if not listed:
+        return capped, True, 0
+    _mean_move(x_listed, x_in, inv_mass, drift_move)
+    largest_drift = largest_reach = 0.0
+    least_margin = np.inf
+    for p in range(x_in.shape[0]):
+        dx = x_in[p, 0] - x_listed[p, 0] - drift_move[0]
+        dy = x_in[p, 1] - x_listed[p, 1] - drift_move[1]
+        dz = x_in[p, 2] - x_listed[p, 2] - drift_move[2]
+        drift[p] = np.sqrt(dx * dx + dy * dy + dz * dz)
+        if not _feature_holds(margin, drift, reach, p, p, p):
+            return capped, True, 0
+        largest_drift, largest_reach = max(largest_drift, drift[p]), max(largest_reach, reach[p])
+        least_margin = min(least_margin, margin[p])
+    if largest_drift + largest_reach > least_margin:  # else every edge holds
+        for e in range(edges.shape[0]):
+            if not _feature_holds(margin, drift, reach, edges[e, 0], edges[e, 1], edges[e, 1]):
+                return capped, True, 0
+    visits = 0
+    for chunk in range(chunk_slack.shape[0]):
+        largest_drift = largest_reach = 0.0
+        for entry in range(chunk_vertex_offset[chunk], chunk_vertex_offset[chunk + 1]):
+            largest_drift = max(largest_drift, drift[chunk_vertex[entry]])
+            largest_reach = max(largest_reach, reach[chunk_vertex[entry]])
+        visits += chunk_slack[chunk] < 2.0 * (largest_drift + largest_reach)
+    return capped, False, visits
 
 
 @njit(cache=True, inline="always")
