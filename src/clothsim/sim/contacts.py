@@ -115,6 +115,16 @@ def sweep(kind, params, data, thickness, ax, ay, az, bx, by, bz):
 
 
 @njit(cache=True, inline="always")
+def coulomb_share(slide, normal, static, kinetic):
+    """The share of a tangential motion of size ``slide`` that Coulomb friction removes, given the normal change
+    ``normal`` >= 0 in the same units (a speed, or a distance over the step): all of it while it sticks
+    (``slide <= static * normal``), else up to ``kinetic * normal``."""
+    if slide <= static * normal:
+        return 1.0
+    return min(1.0, kinetic * normal / slide)
+
+
+@njit(cache=True, inline="always")
 def resolve_contact(
     x0, y0, z0, px, py, pz, vx, vy, vz, dt, kind, params, data, pose_in, pose_out, thickness, friction
 ):  # fmt: skip
@@ -152,10 +162,7 @@ def resolve_contact(
             rz -= normal_speed * nz
             # Coulomb friction, static then kinetic
             tangential_speed = np.sqrt(rx * rx + ry * ry + rz * rz)
-            if tangential_speed <= -friction[c, 0] * normal_speed:
-                removed = 1.0
-            else:
-                removed = min(1.0, -friction[c, 1] * normal_speed / tangential_speed)
+            removed = coulomb_share(tangential_speed, -normal_speed, friction[c, 0], friction[c, 1])
             px -= dt * removed * rx
             py -= dt * removed * ry
             pz -= dt * removed * rz

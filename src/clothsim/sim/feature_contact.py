@@ -36,7 +36,7 @@ from numba import njit, prange
 
 from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
 from clothsim.geometry.proximity import count_segment_crossings, point_segment_closest, segment_triangle_closest
-from clothsim.sim.contacts import project_out
+from clothsim.sim.contacts import coulomb_share, project_out
 
 FEATURE_ITERATIONS = 4  # Gauss-Seidel sweeps over the triangle-feature pairs
 FEATURE_SLACK = 0.01  # pairs closer than the thickness by less than this fraction of it are left alone
@@ -370,7 +370,7 @@ def _push_off(pairs, triangles, x_in, x, v, inv_mass, pose_in, pose_out, kind, p
             normal = ux * nx + uy * ny + uz * nz
             tx, ty, tz = ux - normal * nx, uy - normal * ny, uz - normal * nz
             slide = np.sqrt(tx * tx + ty * ty + tz * tz)
-            removed = min(1.0, friction[c, 1] * push / slide) if slide > 0.0 else 0.0
+            removed = coulomb_share(slide, push, 0.0, friction[c, 1])
             dx, dy, dz = (push * nx - removed * tx) / weight, (push * ny - removed * ty) / weight, (
                 push * nz - removed * tz) / weight  # fmt: skip
             for i, w, m in ((i0, wa, w0), (i1, wb, w1), (i2, wc, w2)):
@@ -401,10 +401,7 @@ def _stop_approach(v, i0, i1, i2, wa, wb, wc, w0, w1, w2, weight, pose, sx, sy, 
         return
     tx, ty, tz = rx - normal * nx, ry - normal * ny, rz - normal * nz
     slide = np.sqrt(tx * tx + ty * ty + tz * tz)
-    if slide <= -friction[0] * normal:
-        removed = 1.0
-    else:
-        removed = min(1.0, -friction[1] * normal / slide)
+    removed = coulomb_share(slide, -normal, friction[0], friction[1])
     dx, dy, dz = (-normal * nx - removed * tx) / weight, (-normal * ny - removed * ty) / weight, (
         -normal * nz - removed * tz) / weight  # fmt: skip
     for i, w, m in ((i0, wa, w0), (i1, wb, w1), (i2, wc, w2)):

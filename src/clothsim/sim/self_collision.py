@@ -60,6 +60,7 @@ from numba import get_thread_id, njit, prange
 from clothsim.geometry.motion import to_local
 from clothsim.geometry.proximity import point_triangle_closest, segment_segment_closest
 from clothsim.geometry.sdf import shape_sdf
+from clothsim.sim.contacts import coulomb_share
 
 SAFE_FRACTION = 0.4  # < 1/2: the share of a pair's distance each of its vertices may move in a step
 SEARCH_CAP = 2.0  # the speed cap: at most SAFE_FRACTION * SEARCH_CAP mean rest edge lengths per step
@@ -825,7 +826,7 @@ def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction
             normal = ux * nx + uy * ny + uz * nz
             tx, ty, tz = ux - normal * nx, uy - normal * ny, uz - normal * nz
             slide = np.sqrt(tx * tx + ty * ty + tz * tz)
-            removed = min(1.0, friction * push / slide) if slide > 0.0 else 0.0
+            removed = coulomb_share(slide, push, 0.0, friction)
             sx = (push * nx - removed * tx) / weight
             sy = (push * ny - removed * ty) / weight
             sz = (push * nz - removed * tz) / weight
