@@ -125,6 +125,17 @@ def coulomb_share(slide, normal, static, kinetic):
 
 
 @njit(cache=True, inline="always")
+def friction_limited_push(push, nx, ny, nz, ux, uy, uz, kinetic, weight):
+    """The move [m] of a contact pushed ``push`` along the unit normal n, less what Coulomb friction (up to
+    ``kinetic`` times the push) takes from the tangential part of its relative motion u over the step, divided by
+    ``weight`` (the contact's inverse mass): a pair's share of the push, for its points to scale."""
+    normal = ux * nx + uy * ny + uz * nz
+    tx, ty, tz = ux - normal * nx, uy - normal * ny, uz - normal * nz
+    removed = coulomb_share(np.sqrt(tx * tx + ty * ty + tz * tz), push, 0.0, kinetic)
+    return (push * nx - removed * tx) / weight, (push * ny - removed * ty) / weight, (push * nz - removed * tz) / weight
+
+
+@njit(cache=True, inline="always")
 def resolve_contact(
     x0, y0, z0, px, py, pz, vx, vy, vz, dt, kind, params, data, pose_in, pose_out, thickness, friction
 ):  # fmt: skip

@@ -36,7 +36,7 @@ from numba import njit, prange
 
 from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
 from clothsim.geometry.proximity import count_segment_crossings, point_segment_closest, segment_triangle_closest
-from clothsim.sim.contacts import coulomb_share, project_out
+from clothsim.sim.contacts import coulomb_share, friction_limited_push, project_out
 
 FEATURE_ITERATIONS = 4  # Gauss-Seidel sweeps over the triangle-feature pairs
 FEATURE_SLACK = 0.01  # pairs closer than the thickness by less than this fraction of it are left alone
@@ -359,7 +359,7 @@ def _push_off(pairs, triangles, x_in, x, v, inv_mass, pose_in, pose_out, kind, p
             pushed += sweep == 0
             nx, ny, nz = to_world_direction(pose_out[c], nx, ny, nz)
             push = thickness[c] - gap
-            # the motion of p over the step relative to the collider's material at q, its tangential part
+            # the motion of p over the step relative to the collider's material at q (friction acts on its tangent)
             sx, sy, sz = to_world(pose_out[c], qx, qy, qz)
             rx, ry, rz = to_world(pose_in[c], qx, qy, qz)
             ux, uy, uz = rx - sx, ry - sy, rz - sz
@@ -367,12 +367,7 @@ def _push_off(pairs, triangles, x_in, x, v, inv_mass, pose_in, pose_out, kind, p
                 ux += w * (x[i, 0] - x_in[i, 0])
                 uy += w * (x[i, 1] - x_in[i, 1])
                 uz += w * (x[i, 2] - x_in[i, 2])
-            normal = ux * nx + uy * ny + uz * nz
-            tx, ty, tz = ux - normal * nx, uy - normal * ny, uz - normal * nz
-            slide = np.sqrt(tx * tx + ty * ty + tz * tz)
-            removed = coulomb_share(slide, push, 0.0, friction[c, 1])
-            dx, dy, dz = (push * nx - removed * tx) / weight, (push * ny - removed * ty) / weight, (
-                push * nz - removed * tz) / weight  # fmt: skip
+            dx, dy, dz = friction_limited_push(push, nx, ny, nz, ux, uy, uz, friction[c, 1], weight)
             for i, w, m in ((i0, wa, w0), (i1, wb, w1), (i2, wc, w2)):
                 if m > 0.0:  # moved, then kept off every collider's offset surface as the particles are
                     x[i, 0], x[i, 1], x[i, 2] = project_out(x[i, 0] + w * m * dx, x[i, 1] + w * m * dy,

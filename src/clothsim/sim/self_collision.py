@@ -60,7 +60,7 @@ from numba import get_thread_id, njit, prange
 from clothsim.geometry.motion import to_local
 from clothsim.geometry.proximity import point_triangle_closest, segment_segment_closest
 from clothsim.geometry.sdf import shape_sdf
-from clothsim.sim.contacts import coulomb_share
+from clothsim.sim.contacts import friction_limited_push
 
 SAFE_FRACTION = 0.4  # < 1/2: the share of a pair's distance each of its vertices may move in a step
 SEARCH_CAP = 2.0  # the speed cap: at most SAFE_FRACTION * SEARCH_CAP mean rest edge lengths per step
@@ -817,19 +817,13 @@ def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction
             gz = c0 * x[i0, 2] + c1 * x[i1, 2] + c2 * x[i2, 2] + c3 * x[i3, 2]
             nx, ny, nz = gx / d, gy / d, gz / d
             push = thickness - d
-            # relative motion of the two closest points over the step, its tangential part
+            # relative motion of the two closest points over the step: friction takes from its tangential part
             ux = uy = uz = 0.0
             for i, c in ((i0, c0), (i1, c1), (i2, c2), (i3, c3)):
                 ux += c * (x[i, 0] - x_in[i, 0])
                 uy += c * (x[i, 1] - x_in[i, 1])
                 uz += c * (x[i, 2] - x_in[i, 2])
-            normal = ux * nx + uy * ny + uz * nz
-            tx, ty, tz = ux - normal * nx, uy - normal * ny, uz - normal * nz
-            slide = np.sqrt(tx * tx + ty * ty + tz * tz)
-            removed = coulomb_share(slide, push, 0.0, friction)
-            sx = (push * nx - removed * tx) / weight
-            sy = (push * ny - removed * ty) / weight
-            sz = (push * nz - removed * tz) / weight
+            sx, sy, sz = friction_limited_push(push, nx, ny, nz, ux, uy, uz, friction, weight)
             for i, c, w in ((i0, c0, w0), (i1, c1, w1), (i2, c2, w2), (i3, c3, w3)):
                 x[i, 0] += c * w * sx
                 x[i, 1] += c * w * sy
