@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 EGL    := libegl1 libegl-mesa0 libgl1-mesa-dri
 
-.PHONY: run test bench peers images system validator clean
+.PHONY: run test bench peers images system validator browser viewer clean
 
 $(BIN)/clothsim: pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -23,10 +23,23 @@ validator:
 	@if command -v npm >/dev/null && [ ! -d tests/js/node_modules/gltf-validator ]; then \
 		npm ci --prefix tests/js --silent --no-audit --no-fund || echo "could not install gltf-validator"; fi
 
+# Debian's Chromium, which the viewer's tests drive through Playwright (never a browser download).
+browser:
+	@if ! command -v chromium >/dev/null && [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+		apt-get install -y -qq chromium >/dev/null || echo "could not install chromium: the viewer's browser tests will skip"; fi
+
+# The viewer's page: three.js and uPlot from npm, bundled into src/clothsim/view/static/ (shipped built).
+viewer/node_modules: viewer/package-lock.json
+	@if command -v npm >/dev/null; then npm ci --prefix viewer --silent --no-audit --no-fund && touch $@ \
+		|| echo "could not install the viewer's build tools"; fi
+
+viewer: viewer/node_modules
+	npm run --prefix viewer --silent build
+
 run: $(BIN)/clothsim system
 	$(BIN)/clothsim run
 
-test: $(BIN)/clothsim system validator
+test: $(BIN)/clothsim system validator browser viewer/node_modules
 	$(BIN)/python -m pytest
 
 bench: $(BIN)/clothsim system

@@ -14,6 +14,17 @@ def test_stamp_changes_when_any_source_changes(tmp_path):
     assert sources_stamp(tmp_path) == before
 
 
-def test_solver_kernels_are_stamped_with_the_whole_package():
+def test_the_stamp_covers_the_kernel_layers_only(tmp_path):
+    for layer in ("sim", "io"):
+        (tmp_path / layer).mkdir()
+        (tmp_path / layer / "module.py").write_text("K = 1\n")
+    before = sources_stamp(tmp_path, ("sim",))
+    (tmp_path / "io" / "module.py").write_text("K = 2\n")
+    assert sources_stamp(tmp_path, ("sim",)) == before
+    (tmp_path / "sim" / "module.py").write_text("K = 2\n")
+    assert sources_stamp(tmp_path, ("sim",)) != before
+
+
+def test_solver_kernels_are_stamped_with_the_kernel_layers():
     locator = symplectic_euler_kernel._cache._impl._locator
     assert locator.get_source_stamp() == package_stamp()

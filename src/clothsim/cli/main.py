@@ -1,6 +1,8 @@
 """``clothsim``: parse arguments, call one library function, print. Exit 0 done, 2 bad input, 3 failed."""
 
 import argparse
+import os
+import signal
 import sys
 from pathlib import Path
 
@@ -54,6 +56,12 @@ def _parser() -> argparse.ArgumentParser:
                         help="high: path-traced PNG stills with Mitsuba 3 (extra 'pathtrace')")  # fmt: skip
     render.add_argument("--samples", type=int, default=128, help="samples per pixel of --quality high")
 
+    view = commands.add_parser("view", help="play runs in the browser, with their per-frame numbers plotted")
+    view.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR", help="run folders, or sweep folders")
+    view.add_argument("--port", type=int, default=0, help="port to listen on (default: a free one)")
+    view.add_argument("--host", default="127.0.0.1", help="address to listen on (default: 127.0.0.1, this machine)")
+    view.add_argument("--no-browser", action="store_true", help="print the address without opening a browser")
+
     commands.add_parser("scenes", help="list the built-in scenes")
     schema = commands.add_parser("schema", help="print the JSON schema of scene files")
     schema.add_argument("--markdown", action="store_true", help="print the key reference (docs/scenes.md) instead")
@@ -76,6 +84,8 @@ def main(argv: list[str] | None = None) -> int:
             return _export(args)
         if args.command == "render":
             return _render(args)
+        if args.command == "view":
+            return _view(args)
         return _run(args)
     except SceneError as error:
         print(f"clothsim: error: {error}", file=sys.stderr)
@@ -86,6 +96,9 @@ def main(argv: list[str] | None = None) -> int:
     except Interrupted as error:
         print(f"clothsim: {error}", file=sys.stderr)
         return 128 + error.signal_number
+    except BrokenPipeError:  # the reader went away, as `clothsim scenes | head` does: end quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # so the exit flush cannot fail again
+        return 128 + signal.SIGPIPE
     except OSError as error:  # an output folder that cannot be made or written
         print(f"clothsim: error: {error.filename or ''}: {error.strerror or error}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -154,6 +167,16 @@ def _render(args: argparse.Namespace) -> int:
     for path in write_previews(args.run_dir, animation, formats, size=tuple(size), frames=frames,
                                azimuth=azimuth, elevation=elevation):  # fmt: skip
         print(path)
+    return EXIT_OK
+
+
+def _view(args: argparse.Namespace) -> int:
+    from clothsim.view.server import serve
+
+    if not 0 <= args.port <= 65535:
+        raise SceneError(f"--port {args.port}: expected 0 (a free port) to 65535")
+    serve(args.run_dirs, host=args.host, port=args.port, open_browser=not args.no_browser,
+          log=lambda line: print(line, flush=True))  # fmt: skip
     return EXIT_OK
 
 

@@ -4,8 +4,9 @@
 kernels inline helpers from other modules (``spring_force``, ``resolve_contact``, ``shape_sdf``), so
 after an edit to a helper numba would go on loading stale machine code. ``install()`` puts three
 locators in front of numba's own (honouring NUMBA_CACHE_DIR as numba does), for clothsim files only,
-whose stamp hashes all of the package's sources: any edit recompiles every kernel once. If a numba
-release renames these internals, the default (per-file) caching stays in place.
+whose stamp hashes the sources of the layers that hold kernels: any edit there recompiles every
+kernel once, and an edit to io, render, view, run or cli recompiles nothing. If a numba release renames
+these internals, the default (per-file) caching stays in place.
 """
 
 import functools
@@ -15,12 +16,15 @@ from pathlib import Path
 from numba.core import caching
 
 PACKAGE_DIR = Path(__file__).resolve().parent.parent
+KERNEL_LAYERS = ("core", "geometry", "sim", "solvers")
+"""The layers that hold kernels. A layer imports only from layers to its right (tests/test_layers.py), so a
+kernel can inline code from these and from nothing else in the package."""
 
 
-def sources_stamp(folder: Path) -> str:
-    """Return a hash of the relative path and content of every ``.py`` file under ``folder``."""
+def sources_stamp(folder: Path, parts: tuple[str, ...] = (".",)) -> str:
+    """Return a hash of the relative path and content of every ``.py`` file under ``folder / part``."""
     digest = hashlib.sha256()
-    for path in sorted(folder.rglob("*.py")):
+    for path in sorted(path for part in parts for path in (folder / part).rglob("*.py")):
         digest.update(str(path.relative_to(folder)).encode())
         digest.update(path.read_bytes())
     return digest.hexdigest()
@@ -28,8 +32,8 @@ def sources_stamp(folder: Path) -> str:
 
 @functools.lru_cache(maxsize=1)
 def package_stamp() -> str:
-    """Return ``sources_stamp`` of the installed clothsim package, computed once per process."""
-    return sources_stamp(PACKAGE_DIR)
+    """Return ``sources_stamp`` of the installed package's kernel layers, computed once per process."""
+    return sources_stamp(PACKAGE_DIR, KERNEL_LAYERS)
 
 
 def _package_wide(base: type) -> type:

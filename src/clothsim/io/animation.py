@@ -1,6 +1,7 @@
 """Reading a finished run back from its folder, and the axis change of Y-up formats."""
 
 import tomllib
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -28,7 +29,7 @@ def load_animation(run_dir: str | Path) -> Animation:
         trajectory = read_trajectory(path)
     except FileNotFoundError:
         raise SceneError(f"{path}: no such file: give the folder of a finished run") from None
-    except (OSError, KeyError, ValueError) as error:
+    except (OSError, KeyError, ValueError, EOFError, zipfile.BadZipFile) as error:
         raise SceneError(f"{path}: not a clothsim trajectory: {error}") from None
     scene = validate_scene(tomllib.loads(trajectory.scene), label=f"{path} (its scene)")
     shapes = shapes_of(colliders_from_scene(scene), [c.type for c in scene.colliders], bodies_from_scene(scene),
