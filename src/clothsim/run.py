@@ -36,8 +36,8 @@ from clothsim.io.scene_objects import (
 )
 from clothsim.io.schema import Scene
 from clothsim.io.trajectory import read_trajectory, write_trajectory
-from clothsim.io.writers import WRITERS
-from clothsim.render.preview import render_frames
+from clothsim.io.writers import WRITERS, missing_library
+from clothsim.render.preview import missing_for_previews, render_frames
 from clothsim.sim.contacts import count_touching
 from clothsim.sim.diagnostics import diagnose, largest_edge_strain
 from clothsim.sim.material import Material, spring_stiffness
@@ -202,10 +202,11 @@ def run_scene(
         Interrupted: A signal stopped the run.
     """
     out = Path(out_dir)
+    formats, skipped = _writable_formats(scene.output.formats)
     check_memory(scene, force=force)
     sim = build_simulation(scene)
     model, solver = sim.model, sim.solver
-    warnings = solver.run_warnings(model, sim.frame_dt, sim.substeps.last) + _self_collision_warnings(model)
+    warnings = solver.run_warnings(model, sim.frame_dt, sim.substeps.last) + _self_collision_warnings(model) + skipped
     for warning in warnings:
         log(f"warning: {warning}")
     recording = _Recording(sim, scene)
@@ -260,10 +261,10 @@ def run_scene(
         shapes = shapes_of(model.colliders, [c.type for c in scene.colliders], model.bodies,
                            [b.type for b in scene.bodies])  # fmt: skip
         animation = Animation(name=scene.name, trajectory=trajectory, fps=scene.output.fps, colliders=shapes)
-        for name in scene.output.formats:
+        for name in formats:
             if name in WRITERS:
                 WRITERS[name](out, animation)
-        write_previews(out, animation, scene.output.formats, size=scene.output.resolution)
+        write_previews(out, animation, formats, size=scene.output.resolution)
     steps = metrics.steps()
     result = RunResult(
         out_dir=out, frames=recording.frame, steps=steps, wall_seconds=wall,
@@ -278,6 +279,24 @@ def run_scene(
     if failure is not None:
         raise failure
     return result
+
+
+def _writable_formats(formats: list[str]) -> tuple[list[str], list[str]]:
+    """The formats to write, and a warning for previews that cannot be drawn here (they are skipped).
+
+    Raises:
+        SceneError: An export format's library is missing; raised before anything is simulated.
+    """
+    for name in formats:
+        problem = missing_library(name)
+        if problem is not None:
+            raise SceneError(f"output.formats: {name!r} cannot be written: {problem} (or leave {name!r} out)")
+    previews = [name for name in formats if name in PREVIEW_FORMATS]
+    problem = missing_for_previews(previews) if previews else None
+    if problem is None:
+        return list(formats), []
+    kept = [name for name in formats if name not in previews]
+    return kept, [f"no preview ({', '.join(previews)}): {problem}"]
 
 
 CHECKPOINT = "checkpoint.npz"

@@ -106,3 +106,45 @@ def test_schema_is_json_and_the_reference_is_current(capsys):
 def test_checkpoint_flag_must_be_positive(capsys):
     code, _, err = run_cli(capsys, "run", "--checkpoint-every", "-2", "--quiet")
     assert code == 2 and "--checkpoint-every: -2 must be >= 0" in err
+
+
+def without(modules: list[str], *argv: str, **options) -> subprocess.CompletedProcess:
+    """``clothsim argv`` in a fresh interpreter where ``modules`` cannot be imported, as after a bare install."""
+    code = (f"import sys; sys.modules.update(dict.fromkeys({modules!r})); from clothsim.cli.main import main; "
+            f"sys.exit(main({list(argv)!r}))")  # fmt: skip
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600, **options)
+
+
+SHORT = ["--quiet", "--set", "cloth.resolution=[8, 8]", "--set", "output.frames=2"]
+
+
+def test_without_the_render_extra_a_run_writes_everything_but_the_preview(tmp_path):
+    done = without(["moderngl", "matplotlib", "imageio"], "run", "--out", str(tmp_path), *SHORT)
+    assert done.returncode == 0, done.stderr
+    assert done.stderr.count("\n") == 1 and done.stderr.startswith("warning: no preview (png, mp4): ")
+    assert "clothsim[render]" in done.stderr
+    assert {path.name for path in tmp_path.iterdir()} == {"trajectory.npz", "checkpoint.npz", "run.json"}
+    assert any("no preview" in line for line in json.loads((tmp_path / "run.json").read_text())["warnings"])
+
+
+def test_an_export_without_its_library_stops_before_simulating(tmp_path):
+    done = without(["pygltflib"], "run", "--out", str(tmp_path), *SHORT, "--set", 'output.formats=["glb"]')
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr.count("\n") == 1 and "'glb'" in done.stderr and "clothsim[export]" in done.stderr
+    assert not (tmp_path / "trajectory.npz").exists()
+
+
+def test_warnings_are_one_line_without_a_source_line(tmp_path):
+    done = without(["moderngl"], "run", "--out", str(tmp_path), *SHORT, "--set", 'output.formats=["png"]')
+    assert done.returncode == 0, done.stderr
+    assert done.stderr == "warning: OpenGL preview unavailable (import of moderngl halted; None in sys.modules); " \
+                          "drawing with matplotlib instead\n"
+    assert (tmp_path / "preview.png").exists()
+
+
+def test_a_closed_pipe_ends_the_command_quietly():
+    process = subprocess.Popen([sys.executable, "-m", "clothsim", "scenes"], stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True)  # fmt: skip
+    process.stdout.close()  # the reader has gone before anything is written, as `| head -1` after a line
+    assert process.wait(timeout=60) == 141  # 128 + SIGPIPE, as other commands in a pipe
+    assert process.stderr.read() == ""

@@ -5,6 +5,7 @@ their paths. Formats whose library is an optional extra import it inside the wri
 extra when it is missing.
 """
 
+import importlib.util
 from collections.abc import Callable
 from pathlib import Path
 
@@ -27,3 +28,17 @@ WRITERS: dict[str, Writer] = {
     "pc2": write_pc2,
     "mdd": write_mdd,
 }
+
+LIBRARIES: dict[str, tuple[str, str]] = {
+    "usd": ("pxr", "export"), "usda": ("pxr", "export"), "usdz": ("pxr", "export"),
+    "glb": ("pygltflib", "export"), "abc": ("alembic3d", "alembic"),
+}  # fmt: skip
+"""The optional library each export format needs, and the extra that installs it."""
+
+
+def missing_library(name: str) -> str | None:
+    """Why export format ``name`` cannot be written here (its library and extra), or None when it can."""
+    module, extra = LIBRARIES.get(name, (None, None))
+    if module is None or importlib.util.find_spec(module) is not None:
+        return None
+    return f"{module} is not installed: pip install 'clothsim[{extra}]'"

@@ -1,5 +1,6 @@
 """Preview pictures of a run as RGB arrays, from OpenGL or, where that is missing, matplotlib."""
 
+import importlib.util
 import warnings
 from collections.abc import Iterator
 
@@ -30,3 +31,21 @@ def render_frames(animation: Animation, frames: list[int], *, size: tuple[int, i
             yield renderer.render(frame)
     finally:
         renderer.release()
+
+
+def missing_for_previews(formats: list[str]) -> str | None:
+    """Why previews in ``formats`` (png, mp4, gif) cannot be drawn and written here, or None when they can."""
+    needed = ["imageio", "imageio_ffmpeg"] if "mp4" in formats else ["imageio"]
+    missing = [module for module in needed if not _installed(module)]
+    if not _installed("moderngl") and not _installed("matplotlib"):
+        missing.append("moderngl or matplotlib")
+    if not missing:
+        return None
+    return f"{', '.join(missing)} {'is' if len(missing) == 1 else 'are'} not installed: pip install 'clothsim[render]'"
+
+
+def _installed(module: str) -> bool:
+    try:
+        return importlib.util.find_spec(module) is not None
+    except (ImportError, ValueError):  # ValueError: blocked by a None in sys.modules
+        return False
