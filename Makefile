@@ -59,6 +59,7 @@ peers: $(BIN)/clothsim
 
 images: $(BIN)/clothsim system
 	$(BIN)/python scripts/render_readme_images.py
+	$(BIN)/python scripts/viewer_screenshot.py
 
 clean:
 	rm -rf out .pytest_cache

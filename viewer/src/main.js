@@ -65,6 +65,7 @@ class RunView {
     this.geometry.setIndex(new THREE.BufferAttribute(triangles, 1));
     this.material = new THREE.MeshStandardMaterial({ color: colour, side: THREE.DoubleSide, roughness: 0.85 });
     this.baseColour = new THREE.Color(colour);
+    this.colourMode = 'none';
     this.group.add(new THREE.Mesh(this.geometry, this.material));
     this.wire = new THREE.Mesh(this.geometry, new THREE.MeshBasicMaterial({
       color: 0x202020, wireframe: true, transparent: true, opacity: 0.35 }));
@@ -119,9 +120,12 @@ class RunView {
   }
 
   paint(frame, colourMode, speedScale) {
-    this.material.vertexColors = colourMode !== 'none';
-    this.material.color = colourMode === 'none' ? this.baseColour : new THREE.Color(0xffffff);
-    this.material.needsUpdate = true;
+    if (colourMode !== this.colourMode) { // a new shader program only when the mode changes
+      this.material.vertexColors = colourMode !== 'none';
+      this.material.color.set(colourMode === 'none' ? this.baseColour : 0xffffff);
+      this.material.needsUpdate = true;
+      this.colourMode = colourMode;
+    }
     if (colourMode === 'none') return;
     const value = colourMode === 'strain' ? this.strain(frame) : this.speed(frame);
     const scale = colourMode === 'strain' ? STRAIN_SCALE : speedScale;
@@ -181,7 +185,7 @@ class Viewer {
     this.playing = false;
     this.colourMode = 'none';
     this.speedScale = 1;
-    this.renderer = new THREE.WebGLRenderer({ canvas: $('view'), antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ canvas: $('view'), antialias: false, preserveDrawingBuffer: false });
     this.renderer.setPixelRatio(window.devicePixelRatio);
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xf4f4f2);
@@ -250,7 +254,7 @@ class Viewer {
     $('timeline').value = this.frame;
     const t = this.runs.length ? this.runs[0].meta.t[Math.min(this.frame, this.runs[0].count - 1)] : 0;
     $('clock').textContent = `frame ${this.frame} / ${this.count - 1}   t = ${t.toFixed(3)} s`;
-    for (const plot of plots) plot.redraw(false, false);
+    for (const plot of plots) plot.showFrame(this.frame);
     this.draw();
   }
 
@@ -320,28 +324,19 @@ function drawPlots(runs, viewer) {
     element.className = 'plot';
     element.dataset.metric = key;
     $('plots').append(element);
-    const cursor = {
-      hooks: { draw: [(u) => {
-        const x = u.valToPos(viewer.frame, 'x', true);
-        const context = u.ctx;
-        context.save();
-        context.strokeStyle = '#000';
-        context.lineWidth = 1.5 * devicePixelRatio;
-        context.beginPath();
-        context.moveTo(x, u.bbox.top);
-        context.lineTo(x, u.bbox.top + u.bbox.height);
-        context.stroke();
-        context.restore();
-      }] },
-    };
     const plot = new uPlot({
-      title: label, width: 330, height: 120, legend: { show: false }, plugins: [cursor],
+      title: label, width: 330, height: 120, legend: { show: false },
       cursor: { y: false, drag: { x: false, y: false } },
       scales: { x: { time: false } },
       axes: [{ size: 28 }, { size: 52 }],
       series: [{}, ...runs.map((run, r) => ({ stroke: `#${CLOTH_COLOURS[r % CLOTH_COLOURS.length].toString(16).padStart(6, '0')}`,
         width: 1.5, label: run.meta.name, show: series[r] !== null, spanGaps: false }))],
     }, [frames, ...series.map((y) => y || new Array(viewer.count).fill(null))], element);
+    const line = document.createElement('div'); // the current frame: a line moved, not a plot redrawn
+    line.className = 'frame-line';
+    plot.over.append(line);
+    plot.showFrame = (frame) => { line.style.transform = `translateX(${plot.valToPos(frame, 'x')}px)`; };
+    plot.showFrame(viewer.frame);
     plot.over.addEventListener('click', () => {
       if (plot.cursor.left >= 0) viewer.setFrame(plot.posToVal(plot.cursor.left, 'x'));
     });
