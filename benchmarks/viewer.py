@@ -4,7 +4,8 @@ Makes the run with the `original` scene (the relaxation solver, cheap per frame)
 then, in Debian's Chromium (Playwright, software WebGL), prints: the server's start (reading trajectory.npz,
 118 MB of float32 positions), the page's open (index, arrays and the first frame drawn; `window.clothsim.ready`),
 their sum (three tries: best and worst), and playback at 1x: distinct frames drawn per second against the run's
-fps, plain and with the strain map. Run: ``.venv/bin/python benchmarks/viewer.py``.
+fps, plain and with the strain map, and the page's own work per frame (new positions, normals and colours,
+without the draw, which software WebGL does on the CPU). Run: ``.venv/bin/python benchmarks/viewer.py``.
 """
 
 import shutil
@@ -19,6 +20,11 @@ from clothsim.run import run_scene
 from clothsim.view.library import Library
 from clothsim.view.server import ViewServer
 
+UPDATE = """() => {
+  const start = performance.now();
+  for (let k = 0; k < 50; k++) window.clothsim.setFrame(k);  // the frame's arrays, normals, colours; no draw
+  return (performance.now() - start) / 50;
+}"""
 SAMPLE = """async (seconds) => {
   const seen = new Set();
   const end = performance.now() + 1000 * seconds;
@@ -58,12 +64,14 @@ def main() -> None:
                     server.shutdown()
                     server.server_close()
             print(f"128 x 128, 601 states: opens in {min(totals):.2f}-{max(totals):.2f} s")
-            page.click("#play")
-            plain = page.evaluate(SAMPLE, 4)
-            page.select_option("#colour", "strain")
-            strain = page.evaluate(SAMPLE, 4)
-            print(f"playback at 1x: {plain:.1f} frames drawn per second plain, {strain:.1f} with the strain map "
-                  f"(the run's fps: {scene.output.fps:g})")  # fmt: skip
+            for colour in ("none", "strain"):
+                page.select_option("#colour", colour)
+                update = page.evaluate(UPDATE)
+                page.click("#play")
+                rate = page.evaluate(SAMPLE, 4)
+                page.click("#play")
+                print(f"playback at 1x, colour {colour}: {rate:.1f} frames drawn per second (the run's fps: "
+                      f"{scene.output.fps:g}); the page's own work per frame {update:.1f} ms")  # fmt: skip
             browser.close()
             server.shutdown()
 

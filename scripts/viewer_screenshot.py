@@ -19,8 +19,8 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as root:
         frames = ["output.frames=120", 'output.formats=["npz"]']
         run_scene(load_scene("sphere", frames), Path(root) / "sphere")
-        run_scene(load_scene("sphere", [*frames, "material.springs.structural=60"]), Path(root) / "soft")
-        server = ViewServer(Library([Path(root) / "sphere", Path(root) / "soft"]))
+        run_scene(load_scene("sphere", [*frames, "material.springs.structural=60"]), Path(root) / "soft_springs")
+        server = ViewServer(Library([Path(root) / "sphere", Path(root) / "soft_springs"]))
         server.start()
         with sync_playwright() as playwright:
             browser = playwright.chromium.launch(executable_path=shutil.which("chromium"),

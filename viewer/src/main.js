@@ -63,7 +63,7 @@ class RunView {
     this.geometry.setAttribute('position', this.position);
     this.geometry.setAttribute('color', this.colour);
     this.geometry.setIndex(new THREE.BufferAttribute(triangles, 1));
-    this.material = new THREE.MeshStandardMaterial({ color: colour, side: THREE.DoubleSide, roughness: 0.85 });
+    this.material = new THREE.MeshLambertMaterial({ color: colour, side: THREE.DoubleSide });
     this.baseColour = new THREE.Color(colour);
     this.colourMode = 'none';
     this.group.add(new THREE.Mesh(this.geometry, this.material));
@@ -85,8 +85,8 @@ class RunView {
     geometry.setIndex(shape.triangles);
     geometry.computeVertexNormals();
     const floor = shape.name.startsWith('plane');
-    const material = new THREE.MeshStandardMaterial({
-      color: floor ? 0xd8d8d4 : shape.body ? 0x8a9bb0 : 0xb4b8bd, roughness: 0.7, side: THREE.DoubleSide });
+    const material = new THREE.MeshLambertMaterial({
+      color: floor ? 0xd8d8d4 : shape.body ? 0x8a9bb0 : 0xb4b8bd, side: THREE.DoubleSide });
     const mesh = new THREE.Mesh(geometry, material);
     mesh.name = shape.name;
     this.group.add(mesh);
@@ -329,7 +329,7 @@ function drawPlots(runs, viewer) {
       cursor: { y: false, drag: { x: false, y: false } },
       scales: { x: { time: false } },
       axes: [{ size: 28 }, { size: 52 }],
-      series: [{}, ...runs.map((run, r) => ({ stroke: `#${CLOTH_COLOURS[r % CLOTH_COLOURS.length].toString(16).padStart(6, '0')}`,
+      series: [{}, ...runs.map((run, r) => ({ stroke: hex(CLOTH_COLOURS[r % CLOTH_COLOURS.length]),
         width: 1.5, label: run.meta.name, show: series[r] !== null, spanGaps: false }))],
     }, [frames, ...series.map((y) => y || new Array(viewer.count).fill(null))], element);
     const line = document.createElement('div'); // the current frame: a line moved, not a plot redrawn
@@ -382,14 +382,27 @@ function escape(text) {
   return element.innerHTML;
 }
 
+function hex(colour) {
+  return `#${colour.toString(16).padStart(6, '0')}`;
+}
+
+// One line per run, in its cloth's colour (the plots' too): its folder, scene, size, solver and speed.
 function summarise(runs) {
-  $('title').textContent = runs.map((run) => run.meta.name).join(' | ') || 'clothsim';
-  $('summary').textContent = runs.map((run) => {
+  const label = (run) => {
+    const folder = run.meta.folder.split(/[\\/]/).pop();
+    return folder === run.meta.name ? folder : `${folder} (${run.meta.name})`;
+  };
+  $('title').textContent = runs.map(label).join(' | ') || 'clothsim';
+  $('summary').replaceChildren(...runs.map((run, r) => {
     const s = run.meta.summary;
+    const line = document.createElement('div');
+    line.style.borderLeft = `6px solid ${hex(CLOTH_COLOURS[r % CLOTH_COLOURS.length])}`;
+    line.style.paddingLeft = '6px';
     const rate = s.steps_per_second ? `, ${Math.round(s.steps_per_second).toLocaleString()} steps/s` : '';
-    return `${run.meta.name}: ${run.meta.vertexCount.toLocaleString()} particles, ${run.count} frames at ${run.meta.fps} fps` +
-      `${s.solver ? `, ${s.solver}` : ''}${rate}${s.status && s.status !== 'completed' ? ` (${s.status})` : ''}`;
-  }).join('\n');
+    line.textContent = `${label(run)}: ${run.meta.vertexCount.toLocaleString()} particles, ${run.count} frames at ` +
+      `${run.meta.fps} fps${s.solver ? `, ${s.solver}` : ''}${rate}${s.status && s.status !== 'completed' ? ` (${s.status})` : ''}`;
+    return line;
+  }));
 }
 
 async function loadRun(id, index) {
