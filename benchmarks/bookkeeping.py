@@ -11,7 +11,9 @@ import time
 from collections.abc import Callable
 
 from clothsim.io.scene import load_scene
-from clothsim.run import _FrameMetrics, _Recording, build_simulation
+from clothsim.run import build_simulation
+from clothsim.run.metrics import FrameMetrics
+from clothsim.run.recording import Recording
 from clothsim.sim.diagnostics import diagnose
 
 
@@ -32,7 +34,7 @@ def main() -> None:
     model, state, out = sim.model, sim.state, sim.state.copy()
     step = seconds(lambda: sim.solver.step(model, state, out, sim.frame_dt / sim.substeps.last), 200)
     frame = step * sim.substeps(out)
-    metrics, recording = _FrameMetrics(model, sim.solver, sim.substeps), _Recording(sim, scene)
+    metrics, recording = FrameMetrics(model, sim.solver, sim.substeps), Recording(sim, scene)
 
     def record() -> None:
         recording.frame = 0

@@ -7,12 +7,11 @@ import tempfile
 from importlib import resources
 
 from clothsim.geometry.distance_field import build_distance_field
-from clothsim.io.animation import load_animation
 from clothsim.io.mesh import read_mesh
 from clothsim.io.scene import load_scene
 from clothsim.render.gl import Renderer
 from clothsim.render.pathtrace import render_pathtraced
-from clothsim.run import run_scene
+from clothsim.run import load_animation, run_scene
 
 from step import best_of
 

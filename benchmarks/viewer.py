@@ -18,7 +18,7 @@ from playwright.sync_api import sync_playwright
 from clothsim.io.scene import load_scene
 from clothsim.run import run_scene
 from clothsim.view.library import Library
-from clothsim.view.server import ViewServer
+from clothsim.view.server import SOFTWARE_WEBGL, ViewServer
 
 UPDATE = """() => {
   const start = performance.now();
@@ -44,8 +44,7 @@ def main() -> None:
         run_scene(scene, run)
         chromium = shutil.which("chromium")
         with sync_playwright() as playwright:
-            browser = playwright.chromium.launch(executable_path=chromium,
-                                                 args=["--use-angle=swiftshader", "--enable-unsafe-swiftshader"])  # fmt: skip
+            browser = playwright.chromium.launch(executable_path=chromium, args=SOFTWARE_WEBGL)
             totals = []
             for _ in range(3):
                 start = time.perf_counter()

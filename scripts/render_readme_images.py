@@ -7,10 +7,9 @@ from pathlib import Path
 
 import imageio.v3 as iio
 
-from clothsim.io.animation import load_animation
 from clothsim.io.scene import builtin_scenes, load_scene
 from clothsim.render.preview import render_frames
-from clothsim.run import run_scene
+from clothsim.run import load_animation, run_scene
 
 IMAGES = Path(__file__).resolve().parent.parent / "docs" / "images"
 VIEWS = {"flag": (-100.0, 12.0), "curtain": (-120.0, 12.0), "hanging": (-100.0, 15.0)}

@@ -10,7 +10,7 @@ from playwright.sync_api import sync_playwright
 from clothsim.io.scene import load_scene
 from clothsim.run import run_scene
 from clothsim.view.library import Library
-from clothsim.view.server import ViewServer
+from clothsim.view.server import SOFTWARE_WEBGL, ViewServer
 
 IMAGE = Path(__file__).resolve().parent.parent / "docs" / "images" / "viewer.png"
 
@@ -23,8 +23,7 @@ def main() -> None:
         server = ViewServer(Library([Path(root) / "sphere", Path(root) / "soft_springs"]))
         server.start()
         with sync_playwright() as playwright:
-            browser = playwright.chromium.launch(executable_path=shutil.which("chromium"),
-                                                 args=["--use-angle=swiftshader", "--enable-unsafe-swiftshader"])  # fmt: skip
+            browser = playwright.chromium.launch(executable_path=shutil.which("chromium"), args=SOFTWARE_WEBGL)
             page = browser.new_page(viewport={"width": 1280, "height": 640})
             page.goto(server.url)
             page.evaluate("window.clothsim.ready")

@@ -87,7 +87,7 @@ def test_a_signal_stops_after_a_frame_and_the_run_resumes(tmp_path, number):
 
 
 def test_memory_estimate_refuses_unless_forced(tmp_path, monkeypatch):
-    monkeypatch.setattr("clothsim.run._available_memory", lambda: 10_000_000)
+    monkeypatch.setattr("clothsim.run.guards._available_memory", lambda: 10_000_000)
     big = load_scene("sphere", ["output.frames=1000"])
     with pytest.raises(SceneError, match=r"needs about 2\d.\d MB .*but 10 MB are available.* pass --force"):
         run_scene(big, tmp_path)

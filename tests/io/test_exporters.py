@@ -8,11 +8,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from clothsim.io.animation import AXES_Y_UP, load_animation
+from clothsim.io.animation import AXES_Y_UP
 from clothsim.io.pointcache import read_mdd, read_pc2
 from clothsim.io.scene import load_scene
 from clothsim.io.writers import WRITERS
-from clothsim.run import run_scene
+from clothsim.run import load_animation, run_scene
 
 VALIDATOR = Path(__file__).parents[1] / "js" / "validate_gltf.js"
 

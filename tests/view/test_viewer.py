@@ -20,7 +20,7 @@ import pytest
 from clothsim.io.scene import load_scene
 from clothsim.run import run_scene
 from clothsim.view.library import Library
-from clothsim.view.server import ViewServer
+from clothsim.view.server import SOFTWARE_WEBGL, ViewServer
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 browser_only = pytest.mark.skipif(CHROMIUM is None, reason="Chromium is not installed (make test installs it as root)")
@@ -58,9 +58,7 @@ def browser():
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as playwright:
-        launched = playwright.chromium.launch(
-            executable_path=CHROMIUM, args=["--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
-        )
+        launched = playwright.chromium.launch(executable_path=CHROMIUM, args=SOFTWARE_WEBGL)
         yield launched
         launched.close()
 
@@ -182,7 +180,8 @@ def test_the_runs_files_and_arrays_are_served(server, runs):
     assert status == 200 and body == (runs["hanging"] / "run.json").read_bytes()
     status, body = request(server, "GET", "/api/runs/1/positions.bin")
     assert status == 200
-    assert np.array_equal(np.frombuffer(body, "<f4").reshape(trajectory(runs["sphere"]).shape), trajectory(runs["sphere"]))
+    x = trajectory(runs["sphere"])
+    assert np.array_equal(np.frombuffer(body, "<f4").reshape(x.shape), x)
     assert request(server, "GET", "/api/runs/2:0002/meta.json")[0] == 200
     assert request(server, "POST", "/runs/0/run.json")[0] == 501  # nothing is written
 

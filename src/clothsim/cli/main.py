@@ -141,8 +141,8 @@ def _check(args: argparse.Namespace) -> int:
 
 
 def _export(args: argparse.Namespace) -> int:
-    from clothsim.io.animation import load_animation
     from clothsim.io.writers import WRITERS
+    from clothsim.run import load_animation
 
     unknown = [name for name in args.formats if name not in WRITERS]
     if unknown:
@@ -155,8 +155,7 @@ def _export(args: argparse.Namespace) -> int:
 
 
 def _render(args: argparse.Namespace) -> int:
-    from clothsim.io.animation import load_animation
-    from clothsim.run import PREVIEW_FORMATS, write_pathtraced, write_previews
+    from clothsim.run import PREVIEW_FORMATS, load_animation, write_pathtraced, write_previews
 
     formats = args.formats or ["png"]
     unknown = [name for name in formats if name not in PREVIEW_FORMATS]

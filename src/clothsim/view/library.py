@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from clothsim.core.errors import SceneError
-from clothsim.io.animation import load_animation
+from clothsim.run import load_animation
 from clothsim.sim.recording import Animation
 
 SAFE_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
@@ -182,6 +182,7 @@ class Library:
 
     def index(self) -> dict:
         return {
-            "runs": [{"id": run.id, "name": run.animation.name, "folder": str(run.folder)} for run in self.runs.values()],
+            "runs": [{"id": run.id, "name": run.animation.name, "folder": str(run.folder)}
+                     for run in self.runs.values()],  # fmt: skip
             "sweeps": [sweep.table() for sweep in self.sweeps.values()],
         }

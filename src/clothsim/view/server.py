@@ -20,6 +20,8 @@ from clothsim.core.errors import SceneError
 from clothsim.view.library import Library, inside
 
 STATIC = Path(__file__).parent / "static"
+SOFTWARE_WEBGL = ["--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
+"""Chromium's flags for WebGL on the CPU (SwiftShader), for headless machines without a GPU."""
 
 
 class ViewServer(ThreadingHTTPServer):

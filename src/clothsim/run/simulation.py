@@ -1,0 +1,241 @@
+"""Scene -> Simulation: the one place where a validated scene becomes a Model, its initial State and a Solver.
+
+The cloth's mesh and material, its springs, pins, colliders, rigid bodies and forces are all made here, from the
+scene's sections; a finished run's colliders and bodies are rebuilt by the same functions (``outputs``).
+"""
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from clothsim.core.errors import SceneError
+from clothsim.core.linalg import rotation_matrix_xyz
+from clothsim.geometry.colliders import COLLIDERS, ColliderBase, ColliderMesh, Keyframe, Motion
+from clothsim.geometry.disc import build_disc
+from clothsim.geometry.distance_field import build_distance_field
+from clothsim.geometry.grid import build_grid
+from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
+from clothsim.geometry.pins import select_pinned
+from clothsim.geometry.stencil import NO_SPRINGS, SpringClass, Springs, grid_springs
+from clothsim.io.fabrics import preset
+from clothsim.io.mesh import read_cloth_mesh, read_mesh
+from clothsim.io.schema import ColliderBase as ColliderSectionBase
+from clothsim.io.schema import DragSection, MeshSection, Scene, WindSection
+from clothsim.sim.bodies import BODIES, BodyBase, body_volume
+from clothsim.sim.forces import Force, ForceDrag, ForceWind, Gust
+from clothsim.sim.material import Material, spring_stiffness
+from clothsim.sim.model import Model, build_model
+from clothsim.sim.state import State, initial_state
+from clothsim.sim.steps import StepPlan
+from clothsim.solvers import Solver, make_solver
+
+
+@dataclass(frozen=True)
+class Simulation:
+    """What a scene resolves to before anything runs."""
+
+    model: Model
+    state: State
+    solver: Solver
+    frame_dt: float
+    substeps: StepPlan
+    frame_count: int
+
+
+
+
+def build_simulation(scene: Scene) -> Simulation:
+    """Resolve a validated scene into a Model, its initial State and a Solver.
+
+    Raises:
+        SceneError: The scene is valid key by key but inconsistent (e.g. a pin selector out of range).
+    """
+    mesh, corner_uv = cloth_from_scene(scene)
+    material = material_from_scene(scene)
+    solver = make_solver(scene.solver.name, **_solver_parameters(scene))
+    continuum = (scene.cloth.model or solver.default_model) == "continuum"
+    if not continuum and mesh.grid_resolution is None:
+        raise SceneError('cloth.model: the springs model needs a grid cloth; use cloth.model = "continuum"')
+    if continuum and solver.name == "relaxation":
+        raise SceneError('cloth.model: the relaxation solver moves springs only; use cloth.model = "springs"')
+    if scene.bodies and not solver.dynamic:
+        raise SceneError(f"bodies: the {solver.name} solver has no dynamics to move rigid bodies; use another solver")
+    springs, stiffness = _spring_network(scene, mesh, material) if not continuum else (NO_SPRINGS, 0.0)
+    try:
+        pinned = select_pinned(scene.cloth.pin, mesh.grid_resolution, mesh.vertex_count, x_rest=mesh.x)
+    except ValueError as error:
+        raise SceneError(f"cloth.pin: {error}") from None
+    colliders = colliders_from_scene(scene)
+    try:
+        model = build_model(
+            mesh,
+            springs,
+            stiffness=stiffness,
+            mass=material.density * lumped_vertex_area(mesh.x, mesh.triangles),
+            pinned=pinned,
+            gravity=scene.gravity,
+            damping=material.damping,
+            colliders=colliders,
+            forces=forces_from_scene(scene),
+            material=material,
+            continuum=continuum,
+            corner_uv=corner_uv,
+            self_collision=scene.cloth.self_collision,
+            thickness=scene.cloth.thickness,
+            self_friction=scene.cloth.self_friction,
+            bodies=bodies_from_scene(scene),
+        )
+    except ValueError as error:
+        raise SceneError(f"{scene.name}: {error}") from None
+    frame_dt = 1.0 / scene.output.fps
+    substeps = None if scene.solver.substeps == "auto" else scene.solver.substeps
+    stable = solver.stable_time_step(model) if substeps is None and solver.dynamic else math.inf
+    return Simulation(
+        model=model,
+        state=initial_state(model),
+        solver=solver,
+        frame_dt=frame_dt,
+        substeps=StepPlan(model, frame_dt, substeps, stable_time_step=stable,
+                          min_substeps=solver.min_substeps, dynamic=solver.dynamic),  # fmt: skip
+        frame_count=scene.output.frames,
+    )
+
+
+def _solver_parameters(scene: Scene) -> dict:
+    """Return the solver keys as the solver classes take them: ``auto`` iterations as None, unset caps left out."""
+    parameters = scene.solver.model_dump(exclude={"name", "substeps"})
+    if parameters["iterations"] == "auto":
+        parameters["iterations"] = None
+    if parameters["max_iterations"] is None:
+        del parameters["max_iterations"]
+    return parameters
+
+
+def self_collision_warnings(model: Model) -> list[str]:
+    """Warn when the cloth is fine for its thickness: self-collision then lists many of its own neighbours."""
+    if not model.self_collision or model.mean_edge_length >= 2.0 * model.thickness:
+        return []
+    return [
+        f"cloth.thickness = {model.thickness * 1e3:.3g} mm is more than half the mean edge length "
+        f"({model.mean_edge_length * 1e3:.3g} mm): self-collision will be slow and may hold fast motion back; "
+        "lower cloth.thickness or set cloth.self_collision = false for a cloth that never meets itself"
+    ]
+
+
+def _spring_network(scene: Scene, mesh: TriangleMesh, material: Material) -> tuple[Springs, np.ndarray]:
+    """Return the grid's springs and their constants [N/m]: ``[material.springs]``, or derived from the SI material."""
+    nx, ny = mesh.grid_resolution
+    springs = grid_springs((nx, ny), mesh.x, scene.cloth.neighbourhood)
+    constants = scene.material.springs
+    if constants is not None:
+        by_class = np.zeros(len(SpringClass))
+        by_class[SpringClass.STRUCTURAL] = constants.structural
+        by_class[SpringClass.SHEAR] = constants.shear
+        by_class[SpringClass.BEND] = constants.bend
+        return springs, by_class[springs.spring_class]
+    p, q = springs.pairs[:, 0], springs.pairs[:, 1]
+    offsets = np.stack([q % nx - p % nx, q // nx - p // nx], axis=1)
+    spacing = (scene.cloth.size[0] / (nx - 1), scene.cloth.size[1] / (ny - 1))
+    return springs, spring_stiffness(material, offsets, springs.spring_class, spacing)
+
+
+
+
+DEFAULT_PRESET = "cotton"
+"""The fabric whose values fill the material keys a scene leaves out, when it names no preset."""
+
+_MATERIAL_KEYS = ("density", "stretch", "shear", "poisson", "bend", "damping")
+BUILDER_CENTER = (0.0, 0.0, 1.0)
+
+
+def material_from_scene(scene: Scene) -> Material:
+    """Return the scene's SI material: its preset (or ``DEFAULT_PRESET``) with the keys it gives overriding."""
+    section = scene.material
+    changes = {key: getattr(section, key) for key in _MATERIAL_KEYS if getattr(section, key) is not None}
+    try:
+        return dataclasses.replace(preset(section.preset or DEFAULT_PRESET), **changes)
+    except ValueError as error:
+        raise SceneError(f"material: {error}") from None
+
+
+def cloth_from_scene(scene: Scene) -> tuple[TriangleMesh, np.ndarray | None]:
+    """Build the cloth's rest mesh [m] and, for a mesh file with texture coordinates, its per-corner uv (T, 3, 2)."""
+    cloth = scene.cloth
+    if cloth.mesh is not None:
+        vertices, triangles, corner_uv = read_cloth_mesh(cloth.mesh)
+        center = np.zeros(3) if cloth.center is None else np.asarray(cloth.center)
+        x = (vertices * cloth.scale) @ rotation_matrix_xyz(cloth.rotation).T + center
+        uv = np.zeros((len(x), 2))
+        if corner_uv is not None:
+            uv[triangles.ravel()] = corner_uv.reshape(-1, 2)  # a seam vertex keeps one of its uvs (for exports)
+        return TriangleMesh(x=x, triangles=triangles, uv=uv), corner_uv
+    center = BUILDER_CENTER if cloth.center is None else cloth.center
+    if cloth.shape == "disc":
+        return build_disc(cloth.radius, cloth.disc_rings, center=center, rotation=cloth.rotation), None
+    return build_grid(cloth.grid_resolution, cloth.size, center=center, rotation=cloth.rotation), None
+
+
+_MOTION_KEYS = {"type", "velocity", "angular_velocity", "keyframes"}
+
+
+def colliders_from_scene(scene: Scene) -> tuple[ColliderBase, ...]:
+    """Build the scene's colliders in order; mesh files are read and their distance fields sampled."""
+    return tuple(_collider(section, f"colliders[{k}]") for k, section in enumerate(scene.colliders))
+
+
+def _collider(section: ColliderSectionBase, where: str) -> ColliderBase:
+    motion = Motion(
+        velocity=section.velocity,
+        angular_velocity=section.angular_velocity,
+        keyframes=tuple(Keyframe(t=key.t, center=key.center, rotation=key.rotation) for key in section.keyframes),
+    )
+    if isinstance(section, MeshSection):
+        vertices, triangles = read_mesh(section.path)
+        vertices = vertices * np.asarray(section.scale)
+        try:
+            field = build_distance_field(vertices, triangles, resolution=section.resolution, band=section.thickness)
+        except ValueError as error:
+            raise SceneError(f"{where}.path: {section.path}: {error}") from None
+        return ColliderMesh(
+            field=field,
+            vertices=vertices,
+            triangles=triangles, translate=section.translate, rotation=section.rotation, thickness=section.thickness,
+            friction=section.friction, kinetic_friction=section.kinetic_friction, motion=motion,
+        )  # fmt: skip
+    keys = section.model_dump(exclude=_MOTION_KEYS)
+    return COLLIDERS[section.type](motion=motion, **keys)
+
+
+DEFAULT_BODY_DENSITY = 1000.0
+"""Density [kg/m^3] of a body that gives neither mass nor density."""
+
+
+def bodies_from_scene(scene: Scene) -> tuple[BodyBase, ...]:
+    """Build the scene's rigid bodies; a density gives the mass through the body's volume."""
+    bodies = []
+    for section in scene.bodies:
+        keys = section.model_dump(exclude={"type", "mass", "density"})
+        mass = section.mass
+        if mass is None:
+            density = DEFAULT_BODY_DENSITY if section.density is None else section.density
+            mass = density * body_volume(section.type, radius=keys.get("radius", 0.0), size=keys.get("size", (0, 0, 0)))
+        bodies.append(BODIES[section.type](mass=mass, **keys))
+    return tuple(bodies)
+
+
+def forces_from_scene(scene: Scene) -> tuple[Force, ...]:
+    """Build the scene's external forces; gusts without a seed take the scene's."""
+    forces: list[Force] = []
+    for section in scene.forces:
+        if isinstance(section, DragSection):
+            forces.append(ForceDrag(coefficient=section.coefficient))
+        elif isinstance(section, WindSection):
+            gust = None
+            if section.gust is not None:
+                seed = scene.seed if section.gust.seed is None else section.gust.seed
+                gust = Gust(amplitude=section.gust.amplitude, period=section.gust.period, seed=seed)
+            keys = section.model_dump(exclude={"type", "gust"})
+            forces.append(ForceWind(gust=gust, **keys))
+    return tuple(forces)
