@@ -1,6 +1,6 @@
 """The layering of DESIGN.md: a module imports only from layers to its right; siblings stay apart.
 
-cli -> view -> run -> io | render -> solvers -> sim -> geometry -> core
+cli -> sweep | view -> run -> io | render -> solvers -> sim -> geometry -> core
 """
 
 import ast
@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).parents[1] / "src" / "clothsim"
-RANK = {"core": 0, "geometry": 1, "sim": 2, "solvers": 3, "io": 4, "render": 4, "run": 5, "view": 6, "cli": 7}
+RANK = {"core": 0, "geometry": 1, "sim": 2, "solvers": 3, "io": 4, "render": 4, "run": 5, "view": 6, "sweep": 6, "cli": 7}
 
 
 def layer(module: str) -> str | None:

@@ -57,6 +57,15 @@ def _parser() -> argparse.ArgumentParser:
                         help="high: path-traced PNG stills with Mitsuba 3 (extra 'pathtrace')")  # fmt: skip
     render.add_argument("--samples", type=int, default=128, help="samples per pixel of --quality high")
 
+    sweep = commands.add_parser("sweep", help="run a scene over a grid or sample of parameters, on Dask")
+    sweep.add_argument("plan", type=Path, metavar="SWEEP.toml", help="the sweep: scene, [set], [[axes]], mode")
+    sweep.add_argument("--out", type=Path, required=True, help="the sweep's folder (runs/, runs.csv, dataset.zarr)")
+    sweep.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                       help="a Dask scheduler, e.g. tcp://10.0.0.5:8786 (default: a local cluster)")  # fmt: skip
+    sweep.add_argument("--workers", type=int, default=None, help="local worker processes (default: one per core)")
+    sweep.add_argument("--dry-run", action="store_true", help="print the run count and the cost; run nothing")
+    sweep.add_argument("--quiet", action="store_true", help="no progress bar")
+
     view = commands.add_parser("view", help="play runs in the browser, with their per-frame numbers plotted")
     view.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR", help="run folders, or sweep folders")
     view.add_argument("--port", type=int, default=0, help="port to listen on (default: a free one)")
@@ -93,6 +102,8 @@ def main(argv: list[str] | None = None) -> int:
             return _render(args)
         if args.command == "view":
             return _view(args)
+        if args.command == "sweep":
+            return _sweep(args)
         return _run(args)
     except SceneError as error:
         print(f"clothsim: error: {error}", file=sys.stderr)
@@ -173,6 +184,25 @@ def _render(args: argparse.Namespace) -> int:
     for path in write_previews(args.run_dir, animation, formats, size=tuple(size), frames=frames,
                                azimuth=azimuth, elevation=elevation):  # fmt: skip
         print(path)
+    return EXIT_OK
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    from clothsim.sweep.plan import read_plan
+    from clothsim.sweep.runner import estimate, run_sweep
+
+    if args.workers is not None and args.workers < 1:
+        raise SceneError(f"--workers {args.workers}: expected at least 1")
+    plan = read_plan(args.plan)
+    workers = args.workers or os.cpu_count() or 1
+    if args.dry_run:
+        print(estimate(plan, workers=workers))
+        return EXIT_OK
+    result = run_sweep(plan, args.out, scheduler=args.scheduler, workers=args.workers, progress=not args.quiet,
+                       log=lambda line: print(line, file=sys.stderr))  # fmt: skip
+    counts = ", ".join(f"{count} {status}" for status, count in sorted(result.statuses.items()))
+    print(f"{result.planned} runs ({result.ran} now, {result.skipped} before): {counts}; "
+          f"dataset.zarr holds {result.dataset_runs} -> {args.out}")  # fmt: skip
     return EXIT_OK
 
 
