@@ -52,6 +52,8 @@ bench: $(BIN)/clothsim system
 	$(BIN)/python benchmarks/collision.py
 	$(BIN)/python benchmarks/bookkeeping.py
 	$(BIN)/python benchmarks/linear_solve.py
+	$(BIN)/python benchmarks/viewer.py
+	$(BIN)/python benchmarks/sweep.py
 
 # clothsim against Warp, Newton, Taichi, pypbd and NumPy on one scene (their own environment): benchmarks/RESULTS.md
 peers: $(BIN)/clothsim

@@ -18,6 +18,7 @@ from clothsim.core.errors import SceneError
 from clothsim.sweep.plan import plan_from_dict, read_plan
 from clothsim.sweep.runner import run_sweep
 from clothsim.sweep.worker import read_record, run_one
+from clothsim.view.library import Library
 
 SMALL = {"cloth.resolution": [8, 8], "output.frames": 4, "output.formats": ["npz"]}
 DASK = Path(sys.executable).parent / "dask"
@@ -55,6 +56,9 @@ def test_a_local_sweep_records_every_run_and_its_status(tmp_path):
         assert np.array_equal(dataset["x"][k], trajectory(tmp_path / "runs" / run))
     assert dataset["x"].chunks == (1, 5, 64, 3)
     assert dataset.attrs["skipped"] == ["0001", "0003"]
+    viewed = Library([tmp_path])  # the viewer opens the sweep as a table, and its runs from it
+    assert [row["run"] for row in viewed.index()["sweeps"][0]["rows"]] == ["0000", "0001", "0002", "0003"]
+    assert viewed.run("0:0002").meta()["frameCount"] == 5
     # the same command again computes nothing
     stamps = {p.name: p.stat().st_mtime_ns for p in (tmp_path / "runs").iterdir()}
     again = run_sweep(plan, tmp_path, workers=2)

@@ -66,6 +66,12 @@ def _parser() -> argparse.ArgumentParser:
     sweep.add_argument("--dry-run", action="store_true", help="print the run count and the cost; run nothing")
     sweep.add_argument("--quiet", action="store_true", help="no progress bar")
 
+    fit = commands.add_parser("fit", help="estimate scene parameters so that a run matches a target, on Dask")
+    fit.add_argument("plan", type=Path, metavar="FIT.toml", help="the fit: scene, [[parameters]], [target]")
+    fit.add_argument("--out", type=Path, required=True, help="the fit's folder (fit.json, fit.png, evaluations/)")
+    fit.add_argument("--scheduler", default=None, metavar="ADDRESS", help="a Dask scheduler (default: a local cluster)")
+    fit.add_argument("--workers", type=int, default=None, help="local worker processes (default: one per core)")
+
     view = commands.add_parser("view", help="play runs in the browser, with their per-frame numbers plotted")
     view.add_argument("run_dirs", nargs="+", type=Path, metavar="RUN_DIR", help="run folders, or sweep folders")
     view.add_argument("--port", type=int, default=0, help="port to listen on (default: a free one)")
@@ -104,6 +110,8 @@ def main(argv: list[str] | None = None) -> int:
             return _view(args)
         if args.command == "sweep":
             return _sweep(args)
+        if args.command == "fit":
+            return _fit(args)
         return _run(args)
     except SceneError as error:
         print(f"clothsim: error: {error}", file=sys.stderr)
@@ -203,6 +211,21 @@ def _sweep(args: argparse.Namespace) -> int:
     counts = ", ".join(f"{count} {status}" for status, count in sorted(result.statuses.items()))
     print(f"{result.planned} runs ({result.ran} now, {result.skipped} before): {counts}; "
           f"dataset.zarr holds {result.dataset_runs} -> {args.out}")  # fmt: skip
+    return EXIT_OK
+
+
+def _fit(args: argparse.Namespace) -> int:
+    from clothsim.sweep.fit import read_fit
+    from clothsim.sweep.runner import fit_on_dask
+
+    if args.workers is not None and args.workers < 1:
+        raise SceneError(f"--workers {args.workers}: expected at least 1")
+    report = fit_on_dask(read_fit(args.plan), args.out, scheduler=args.scheduler, workers=args.workers,
+                         log=lambda line: print(line, file=sys.stderr))  # fmt: skip
+    best = report["best"]
+    values = ", ".join(f"{key} = {value:.6g}" for key, value in best["values"].items())
+    print(f"best of {len(report['evaluations'])} evaluations: {values} (objective {best['objective']:.4g}) "
+          f"-> {args.out / 'fit.json'}")  # fmt: skip
     return EXIT_OK
 
 

@@ -5,6 +5,7 @@ when run ``id`` is finished, so running the same command again skips what finish
 runs retried elsewhere by the scheduler, and no run is written twice. ``runs.csv`` is rewritten after every run.
 """
 
+import contextlib
 import json
 import os
 import shutil
@@ -13,11 +14,16 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from clothsim.core.errors import SceneError
 from clothsim.core.optional import require
 from clothsim.io.atomic import write_json
+from clothsim.io.trajectory import read_trajectory
+from clothsim.render.preview import missing_for_previews
 from clothsim.run import build_simulation
 from clothsim.sweep.dataset import write_dataset
+from clothsim.sweep.fit import FitPlan, run_fit, write_fit_figure
 from clothsim.sweep.manifest import manifest_rows, write_manifest
 from clothsim.sweep.plan import SweepPlan
 from clothsim.sweep.worker import RECORD, read_record, run_one
@@ -68,31 +74,13 @@ def run_sweep(plan: SweepPlan, out: str | Path, *, scheduler: str | None = None,
 
 
 def _run_all(plan, todo, runs_dir, records, keys, out, *, scheduler, workers, progress) -> None:
-    require("distributed", "sweep")
-    import dask
-    from distributed import Client, LocalCluster, as_completed
+    from distributed import as_completed
 
-    with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
-        if scheduler is None:
-            count = workers or os.cpu_count() or 1
-            cluster = LocalCluster(n_workers=count, threads_per_worker=1, processes=True, dashboard_address=None,
-                                   env={"NUMBA_NUM_THREADS": "1"})  # fmt: skip
-        else:
-            cluster = None
-        try:
-            client = Client(cluster if cluster is not None else scheduler, timeout="30s")
-        except OSError as error:
-            if cluster is not None:
-                cluster.close()
-            raise SceneError(f"--scheduler {scheduler}: cannot reach it: {error}") from None
+    with _client(scheduler, workers) as client:
         bar = _progress_bar(len(plan.runs), len(records), progress)
         try:
-            futures = [
-                client.submit(run_one, plan.scene, plan.overrides(run), str(runs_dir), run.id,
-                              dict(zip(keys, run.values)), key=f"clothsim-run-{run.id}-{time.time_ns()}",
-                              pure=False)  # fmt: skip
-                for run in todo
-            ]
+            futures = [_submit(client, plan.scene, plan.overrides(run), runs_dir, run.id, dict(zip(keys, run.values)))
+                       for run in todo]  # fmt: skip
             for future in as_completed(futures):
                 record = future.result()
                 records[record["run"]] = record
@@ -102,9 +90,66 @@ def _run_all(plan, todo, runs_dir, records, keys, out, *, scheduler, workers, pr
         finally:
             if bar is not None:
                 bar.close()
+
+
+def _submit(client, scene: str, overrides: list[str], runs_dir: Path, run_id: str, values: dict):
+    return client.submit(run_one, scene, overrides, str(runs_dir), run_id, values, pure=False,
+                         key=f"clothsim-run-{run_id}-{time.time_ns()}")  # fmt: skip
+
+
+@contextlib.contextmanager
+def _client(scheduler: str | None, workers: int | None):
+    """A Dask client: of a new LocalCluster (one process per worker, one numba thread each), or of ``scheduler``."""
+    require("distributed", "sweep")
+    import dask
+    from distributed import Client, LocalCluster
+
+    with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
+        cluster = None
+        if scheduler is None:
+            cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                                   dashboard_address=None, env={"NUMBA_NUM_THREADS": "1"})  # fmt: skip
+        try:
+            client = Client(cluster if cluster is not None else scheduler, timeout="30s")
+        except OSError as error:
+            if cluster is not None:
+                cluster.close()
+            raise SceneError(f"--scheduler {scheduler}: cannot reach it: {error}") from None
+        try:
+            yield client
+        finally:
             client.close()
             if cluster is not None:
                 cluster.close()
+
+
+def fit_on_dask(plan: FitPlan, out: str | Path, *, scheduler: str | None = None, workers: int | None = None,
+                log: Callable[[str], None] = lambda line: None) -> dict:  # fmt: skip
+    """Run ``plan``'s fit, each batch of evaluations in parallel on Dask, into ``out/evaluations/<id>/``."""
+    out = Path(out)
+    runs_dir = out / "evaluations"
+    runs_dir.mkdir(parents=True, exist_ok=True)
+    with _client(scheduler, workers) as client:
+
+        def evaluate(batch):
+            futures = [_submit(client, plan.scene, overrides, runs_dir, run_id, {}) for run_id, overrides in batch]
+            return [(record, *_last_frame(runs_dir / record["run"])) for record in client.gather(futures)]
+
+        report = run_fit(plan, evaluate, out, log)
+    best_x, _ = _last_frame(runs_dir / report["best"]["run"])
+    if missing_for_previews(["png"]) is None:
+        write_fit_figure(out / "fit.png", report, plan, best_x)
+    else:
+        log("warning: no fit.png: matplotlib is not installed: pip install 'clothsim[render]'")
+    return report
+
+
+def _last_frame(folder: Path):
+    path = folder / "trajectory.npz"
+    if not path.is_file():
+        return None, None
+    trajectory = read_trajectory(path)
+    return trajectory.x[-1].astype(np.float64), trajectory.triangles
 
 
 def _claim(out: Path, plan: SweepPlan) -> None:
