@@ -148,3 +148,17 @@ def test_a_closed_pipe_ends_the_command_quietly():
     process.stdout.close()  # the reader has gone before anything is written, as `| head -1` after a line
     assert process.wait(timeout=60) == 141  # 128 + SIGPIPE, as other commands in a pipe
     assert process.stderr.read() == ""
+
+
+@pytest.mark.parametrize("command, text, fragment", [
+    ("sweep", 'scene = "sphere"\n[[axes]]\nkey = "material.densty"\nvalues = [0.1]\n', "material.densty"),
+    ("sweep", 'scene = "sphere"\n[[axes]]\nkey = "material.density"\nvalues = [0.1, -2]\n', "run 0001"),
+    ("fit", 'scene = "sphere"\n[[parameters]]\nkey = "material.density"\nbounds = [1, 0]\n[target]\n'
+            'measurement = "a.b"\nvalue = 1\n', "parameters[0] (material.density): bounds"),
+])  # fmt: skip
+def test_a_bad_sweep_or_fit_is_one_line_before_anything_runs(tmp_path, capsys, command, text, fragment):
+    (tmp_path / "plan.toml").write_text(text)
+    assert main([command, str(tmp_path / "plan.toml"), "--out", str(tmp_path / "out")]) == 2
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and fragment in error
+    assert not (tmp_path / "out").exists()

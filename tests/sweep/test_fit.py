@@ -104,3 +104,24 @@ def test_several_parameters_are_searched_by_cma_es_in_batches(tmp_path):
     assert best["material.damping"] == pytest.approx(0.5, rel=1e-4)
     assert set(batches[:-1]) == {8} and report["optimizer"]["name"] == "cma-es"
     assert json.loads((tmp_path / "fit.json").read_text())["best"] == report["best"]
+
+
+def test_fit_finds_the_sphere_under_a_scanned_drape(tmp_path):
+    """A target given as a point cloud (PLY): the drape over a sphere of 0.30 m, sampled densely; the fit finds
+    the radius from the cloth's shape alone."""
+    import trimesh
+
+    fixed = ["cloth.resolution=[10, 10]", "output.frames=25", 'output.formats=["npz"]']
+    run_scene(load_scene("sphere", [*fixed, "colliders[0].radius=0.30", "colliders[0].center=[0, 0, 0.3]"]),
+              tmp_path / "scanned")  # fmt: skip
+    with np.load(tmp_path / "scanned" / "trajectory.npz") as data:
+        scan = surface_points(data["x"][-1].astype(float), data["triangles"], spacing=0.01)
+    trimesh.PointCloud(scan).export(tmp_path / "scan.ply")
+    (tmp_path / "fit.toml").write_text(
+        'scene = "sphere"\nevaluations = 16\n[set]\n' + "\n".join(f'"{k}" = {v}' for k, v in
+        (item.split("=") for item in [*fixed, "colliders[0].center=[0, 0, 0.3]"]))
+        + '\n[[parameters]]\nkey = "colliders[0].radius"\nbounds = [0.2, 0.4]\n[target]\npoints = "scan.ply"\n'
+    )  # fmt: skip
+    report = fit_on_dask(read_fit(tmp_path / "fit.toml"), tmp_path / "fit", workers=2)
+    assert report["best"]["values"]["colliders[0].radius"] == pytest.approx(0.30, abs=0.005)
+    assert report["best"]["objective"] < 2e-3  # m
