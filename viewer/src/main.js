@@ -307,6 +307,12 @@ class Viewer {
 
 const plots = [];
 
+// An axis label that stays readable for small and large numbers (strains of 1e-4, step times of 1e-5 s).
+function tick(value) {
+  if (value === 0) return '0';
+  return Math.abs(value) < 1e-2 || Math.abs(value) >= 1e5 ? value.toExponential(1) : String(+value.toPrecision(3));
+}
+
 // One plot per run.json number any run has, a series per run, a line at the current frame; a click jumps there.
 function drawPlots(runs, viewer) {
   const frames = Array.from({ length: viewer.count }, (_, k) => k);
@@ -328,7 +334,7 @@ function drawPlots(runs, viewer) {
       title: label, width: 330, height: 120, legend: { show: false },
       cursor: { y: false, drag: { x: false, y: false } },
       scales: { x: { time: false } },
-      axes: [{ size: 28 }, { size: 52 }],
+      axes: [{ size: 28 }, { size: 64, values: (u, splits) => splits.map(tick) }],
       series: [{}, ...runs.map((run, r) => ({ stroke: hex(CLOTH_COLOURS[r % CLOTH_COLOURS.length]),
         width: 1.5, label: run.meta.name, show: series[r] !== null, spanGaps: false }))],
     }, [frames, ...series.map((y) => y || new Array(viewer.count).fill(null))], element);
