@@ -30,6 +30,10 @@ from clothsim.sweep.worker import RECORD, read_record, run_one
 
 ALLOWED_FAILURES = 3
 """How many workers may die while running one run before the scheduler gives up on it."""
+QUIET_WORKERS = {"distributed.scheduler.allowed-failures": ALLOWED_FAILURES,
+                 "distributed.worker.profile.enabled": False}
+"""Dask settings for the cluster a sweep starts. The statistical profiler, which samples the task thread's Python
+stack every 10 ms, made the frame loop of each run 1.5 times slower (benchmarks/NOTES.md, section 15)."""
 
 
 @dataclass(frozen=True)
@@ -93,22 +97,23 @@ def _run_all(plan, todo, runs_dir, records, keys, out, *, scheduler, workers, pr
 
 
 def _submit(client, scene: str, overrides: list[str], runs_dir: Path, run_id: str, values: dict):
-    return client.submit(run_one, scene, overrides, str(runs_dir), run_id, values, pure=False,
+    """Run ``run_one`` on a worker with one numba thread per worker thread (see ``run_one``)."""
+    return client.submit(run_one, scene, overrides, str(runs_dir), run_id, values, threads=1, pure=False,
                          key=f"clothsim-run-{run_id}-{time.time_ns()}")  # fmt: skip
 
 
 @contextlib.contextmanager
 def _client(scheduler: str | None, workers: int | None):
-    """A Dask client: of a new LocalCluster (one process per worker, one numba thread each), or of ``scheduler``."""
+    """A Dask client: of a new LocalCluster (one process per worker), or of ``scheduler``."""
     require("distributed", "sweep")
     import dask
     from distributed import Client, LocalCluster
 
-    with dask.config.set({"distributed.scheduler.allowed-failures": ALLOWED_FAILURES}):
+    with dask.config.set(QUIET_WORKERS):
         cluster = None
         if scheduler is None:
             cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                                   dashboard_address=None, env={"NUMBA_NUM_THREADS": "1"})  # fmt: skip
+                                   dashboard_address=None)  # fmt: skip
         try:
             client = Client(cluster if cluster is not None else scheduler, timeout="30s")
         except OSError as error:

@@ -11,6 +11,8 @@ import time
 import uuid
 from pathlib import Path
 
+import numba
+
 from clothsim.core.errors import SceneError, SimulationError
 from clothsim.io.atomic import write_json
 from clothsim.io.scene import load_scene
@@ -20,12 +22,17 @@ RECORD = "sweep.json"
 """In each run's folder: the run's id and axis values, its status and exit code, and its wall time."""
 
 
-def run_one(scene: str, overrides: list[str], runs_dir: str, run_id: str, values: dict) -> dict:
+def run_one(scene: str, overrides: list[str], runs_dir: str, run_id: str, values: dict, *,
+            threads: int | None = None) -> dict:  # fmt: skip
     """Run ``scene`` with ``overrides`` into ``runs_dir/run_id`` unless it is there; return its record.
 
     A run that diverges (exit 3) or fails (exit 2: a value the scene refuses only once built; 1: anything
-    else) is recorded as such, with its error, and its folder keeps whatever it wrote.
+    else) is recorded as such, with its error, and its folder keeps whatever it wrote. ``threads`` caps the
+    numba threads of this run: a worker process per core must run one each, or their threads fight over
+    the cores (two workers with two threads each on two cores ran 30 times slower here).
     """
+    if threads is not None:
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
     final = Path(runs_dir) / run_id
     if (final / RECORD).is_file():
         return read_record(final)
