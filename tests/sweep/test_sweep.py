@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import xarray
 
 from clothsim.core.errors import SceneError
 from clothsim.sweep.plan import plan_from_dict, read_plan
@@ -56,6 +57,9 @@ def test_a_local_sweep_records_every_run_and_its_status(tmp_path):
         assert np.array_equal(dataset["x"][k], trajectory(tmp_path / "runs" / run))
     assert dataset["x"].chunks == (1, 5, 64, 3)
     assert dataset.attrs["skipped"] == ["0001", "0003"]
+    opened = xarray.open_zarr(tmp_path / "dataset.zarr", consolidated=False)  # without clothsim, by its names
+    assert opened["x"].dims == ("run", "state", "vertex", "xyz")
+    assert np.array_equal(opened["x"].sel(run=2).values, trajectory(tmp_path / "runs" / "0002"))
     viewed = Library([tmp_path])  # the viewer opens the sweep as a table, and its runs from it
     assert [row["run"] for row in viewed.index()["sweeps"][0]["rows"]] == ["0000", "0001", "0002", "0003"]
     assert viewed.run("0:0002").meta()["frameCount"] == 5
