@@ -164,3 +164,20 @@ def test_a_worker_killed_mid_sweep_loses_no_run_and_repeats_none(tmp_path):
         for process in processes:
             process.kill()
             process.wait()
+
+
+def test_ctrl_c_stops_the_sweep_with_one_line_and_loses_nothing(tmp_path):
+    plan = write_plan(tmp_path, 8, 30)
+    out = tmp_path / "out"
+    command = [sys.executable, "-m", "clothsim", "sweep", str(plan), "--out", str(out), "--workers", "2", "--quiet"]
+    sweep = subprocess.Popen(command, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_for(lambda: len(finished(out)) >= 1, 240, "a finished run")
+    os.killpg(sweep.pid, signal.SIGINT)  # as Ctrl-C in a terminal: the command and its workers
+    stdout, stderr = sweep.communicate(timeout=120)
+    assert sweep.returncode == 130
+    assert stderr.count("\n") == 1 and stderr.startswith("clothsim: interrupted with "), stderr
+    kept = finished(out)
+    listed = {row["run"] for row in manifest(out)} if (out / "runs.csv").is_file() else set()
+    assert listed <= set(kept)  # the manifest lists finished runs only
+    result = run_sweep(read_plan(plan), out, workers=1)
+    assert result.skipped == len(kept) and result.ran == 8 - len(kept)

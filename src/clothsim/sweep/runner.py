@@ -7,8 +7,11 @@ runs retried elsewhere by the scheduler, and no run is written twice. ``runs.csv
 
 import contextlib
 import json
+import logging
 import os
 import shutil
+import signal
+import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -16,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from clothsim.core.errors import SceneError
+from clothsim.core.errors import Interrupted, SceneError
 from clothsim.core.optional import require
 from clothsim.io.atomic import write_json
 from clothsim.io.trajectory import read_trajectory
@@ -82,6 +85,7 @@ def _run_all(plan, todo, runs_dir, records, keys, out, *, scheduler, workers, pr
 
     with _client(scheduler, workers) as client:
         bar = _progress_bar(len(plan.runs), len(records), progress)
+        futures = []
         try:
             futures = [_submit(client, plan.scene, plan.overrides(run), runs_dir, run.id, dict(zip(keys, run.values)))
                        for run in todo]  # fmt: skip
@@ -91,6 +95,11 @@ def _run_all(plan, todo, runs_dir, records, keys, out, *, scheduler, workers, pr
                 write_manifest(out / "runs.csv", list(records.values()), keys)
                 if bar is not None:
                     bar.update(1)
+        except KeyboardInterrupt:
+            client.cancel(futures)
+            done = len(records)
+            raise Interrupted(f"interrupted with {done} of {len(plan.runs)} runs finished (runs.csv lists them); "
+                              "the same command again runs the rest", signal.SIGINT) from None  # fmt: skip
         finally:
             if bar is not None:
                 bar.close()
@@ -112,8 +121,9 @@ def _client(scheduler: str | None, workers: int | None):
     with dask.config.set(QUIET_WORKERS):
         cluster = None
         if scheduler is None:
-            cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                                   dashboard_address=None)  # fmt: skip
+            with _ignoring_interrupts():  # Ctrl-C reaches the whole process group: only this process handles it
+                cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                                       dashboard_address=None, silence_logs=logging.CRITICAL)  # fmt: skip
         try:
             client = Client(cluster if cluster is not None else scheduler, timeout="30s")
         except OSError as error:
@@ -126,6 +136,20 @@ def _client(scheduler: str | None, workers: int | None):
             client.close()
             if cluster is not None:
                 cluster.close()
+
+
+@contextlib.contextmanager
+def _ignoring_interrupts():
+    """Ignore SIGINT while worker processes are started: they inherit it, and Python then never turns it into
+    KeyboardInterrupt there. The sweep's own process stops them, after recording what finished."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def fit_on_dask(plan: FitPlan, out: str | Path, *, scheduler: str | None = None, workers: int | None = None,
