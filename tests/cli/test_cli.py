@@ -6,6 +6,8 @@ import numpy as np
 import pytest
 
 from clothsim.cli.main import main
+from clothsim.run import build_simulation
+from clothsim.sweep.plan import read_plan
 
 
 def run_cli(capsys, *argv):
@@ -161,4 +163,19 @@ def test_a_bad_sweep_or_fit_is_one_line_before_anything_runs(tmp_path, capsys, c
     assert main([command, str(tmp_path / "plan.toml"), "--out", str(tmp_path / "out")]) == 2
     error = capsys.readouterr().err
     assert error.count("\n") == 1 and fragment in error
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_dry_run_counts_the_runs_and_their_cost_and_runs_nothing(tmp_path, capsys):
+    (tmp_path / "sweep.toml").write_text('scene = "sphere"\n[set]\n"cloth.resolution" = [8, 8]\n"output.frames" = 10\n'
+                                         '[[axes]]\nkey = "material.density"\nstart = 0.1\nstop = 0.3\nnum = 3\n'
+                                         '[[axes]]\nkey = "material.damping"\nvalues = [0.1, 0.2]\n')  # fmt: skip
+    code, out, err = run_cli(capsys, "sweep", str(tmp_path / "sweep.toml"), "--out", str(tmp_path / "out"),
+                             "--dry-run", "--workers", "2")  # fmt: skip
+    assert code == 0, err
+    assert out.startswith("6 runs, ") and "particle-steps" in out and "on 2 workers" in out
+    steps = float(out.split(" runs, ")[1].split(" particle-steps")[0])
+    plan = read_plan(tmp_path / "sweep.toml")
+    expected = sum(64 * 10 * build_simulation(plan.scene_of(run)).substeps.last for run in plan.runs)
+    assert steps == pytest.approx(expected, rel=0.01)  # every run's particles x frames x steps a frame
     assert not (tmp_path / "out").exists()

@@ -17,6 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+import numba
 import numpy as np
 
 from clothsim.core.errors import Interrupted, SceneError
@@ -208,7 +209,7 @@ def _progress_bar(total: int, done: int, enabled: bool):
 
 def estimate(plan: SweepPlan, *, workers: int) -> str:
     """A line for ``--dry-run``: the run count, the particle-steps, and a time measured on the first run's
-    own step here (its kernels compiled first, not counted)."""
+    own step here at one thread, as a worker runs it (its kernels compiled first, not counted)."""
     particle_steps = 0
     for run in plan.runs:
         sim = build_simulation(plan.scene_of(run))
@@ -216,11 +217,14 @@ def estimate(plan: SweepPlan, *, workers: int) -> str:
     sim = build_simulation(plan.scene_of(plan.runs[0]))
     scratch, dt = sim.state.copy(), sim.frame_dt / sim.substeps.last
     sim.solver.step(sim.model, sim.state, scratch, dt)  # compile or load the kernels
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)  # as a worker runs it
     start, steps = time.perf_counter(), 0
     while time.perf_counter() - start < 0.5 or steps < 3:
         sim.solver.step(sim.model, sim.state, scratch, dt)
         steps += 1
     per_particle_step = (time.perf_counter() - start) / (steps * sim.model.particle_count)
+    numba.set_num_threads(threads)
     seconds = particle_steps * per_particle_step
     return (f"{len(plan.runs)} runs, {particle_steps:.3g} particle-steps (at the first frames' steps per frame): "
             f"about {_duration(seconds)} of one core, {_duration(seconds / workers)} on {workers} workers "
