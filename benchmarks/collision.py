@@ -1,7 +1,8 @@
 """Collision: what self-collision and rigid bodies cost per step, and how that scales with the cloth.
 
-Prints, in one run: (1) steps/s of the default scene (xpbd, continuum) at N x N with self-collision off
-(the baseline) and on, the ratio, and the share of the step spent in collision; (2) the same for the
+Prints, in one run: (1) steps/s of the default scene with the default solver (implicit_euler, continuum) at
+N x N with self-collision off (the baseline) and on, the ratio, and the share of the step spent in collision,
+then the same with xpbd; (2) the same for the
 default scene as shipped (sphere) and the contact scenes (crumple: a heap, every layer in contact;
 torus_drop: a body and a heap), measured over their whole runs, with how often the pair list was made;
 (3) a strip finer than its thickness (1.1 mm edges, 3 mm) that never meets itself, off against on, and the
@@ -59,12 +60,13 @@ def measure_run(scene: str | dict, overrides: list[str], frames: int):
 
 
 def main() -> None:
-    print("default scene, xpbd continuum: N   off [steps/s]   on [steps/s]   on/off   collision share")
-    for n in (32, 64, 128):
-        size = [f"cloth.resolution=[{n}, {n}]", 'solver.name="xpbd"', 'cloth.model="continuum"']
-        off, _ = measure("sphere", [*size, "cloth.self_collision=false"], 20)
-        on, share = measure("sphere", size, 20)
-        print(f"{n:>33d}{off:>16,.0f}{on:>15,.0f}{on / off:>9.2f}{share:>18.0%}")
+    print("default scene, continuum: solver           N   off [steps/s]   on [steps/s]   on/off   collision share")
+    for solver, n, frames in (("implicit_euler", 32, 10), ("implicit_euler", 64, 4), ("xpbd", 32, 20),
+                              ("xpbd", 64, 20), ("xpbd", 128, 20)):  # fmt: skip
+        size = [f"cloth.resolution=[{n}, {n}]", f'solver.name="{solver}"', 'cloth.model="continuum"']
+        off, _ = measure("sphere", [*size, "cloth.self_collision=false"], frames)
+        on, share = measure("sphere", size, frames)
+        print(f"{solver:>40s}{n:>5d}{off:>16,.1f}{on:>15,.1f}{on / off:>9.2f}{share:>18.0%}")
     print("\nscene        steps/s   collision share   lists per 100 steps   (whole run)")
     for scene in ("sphere", "crumple", "torus_drop", "napkin_ball"):
         frames = load_scene(scene).output.frames - 1

@@ -1,4 +1,4 @@
-"""The runs a viewer may show: run folders and sweep folders, read once through ``io``, served as JSON and
+"""The runs a viewer may show: run folders and sweep folders, read once (``run.load_animation``), served as JSON and
 float32 arrays. Nothing here writes a file."""
 
 import csv
