@@ -24,7 +24,6 @@ distance [m] between the target's points (a mesh's surface sampled every ~2 mm) 
 The search runs in the unit cube (log-scaled where asked), so every parameter moves on its own scale.
 """
 
-import tomllib
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,7 +34,7 @@ from clothsim.core.errors import SceneError
 from clothsim.core.optional import require
 from clothsim.io.atomic import write_json
 from clothsim.io.scene import load_scene
-from clothsim.sweep.plan import override
+from clothsim.sweep.plan import override, read_toml, scene_source
 
 PENALTY = 1e6
 """The objective of a run that diverged or failed: worse than any run that finished."""
@@ -95,21 +94,12 @@ def read_fit(path: str | Path) -> FitPlan:
     """
     path = Path(path)
     label = str(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise SceneError(f"{path}: no such fit file") from None
-    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as error:
-        raise SceneError(f"{path}: cannot read the fit: {error}") from None
+    data = read_toml(path, "fit")
     unknown = sorted(set(data) - _TOP_KEYS)
     if unknown:
         raise SceneError(f"{label}: unknown key {unknown[0]!r}; a fit has {', '.join(sorted(_TOP_KEYS))}")
     folder = path.resolve().parent
-    scene = data.get("scene")
-    if not isinstance(scene, str):
-        raise SceneError(f"{label}: scene: give a built-in scene name or a scene file")
-    if (folder / scene).is_file():
-        scene = str((folder / scene).resolve())
+    scene = scene_source(data, label, folder)
     sections = _tables(data.get("parameters"), f"{label}: parameters")
     parameters = tuple(_parameter(section, f"{label}: parameters[{k}]") for k, section in enumerate(sections))
     measurements, points = _target(data.get("target"), f"{label}: target", folder)

@@ -93,13 +93,25 @@ def read_plan(path: str | Path) -> SweepPlan:
         SceneError: The file, a key or a value is wrong; the message names the axis.
     """
     path = Path(path)
+    return plan_from_dict(read_toml(path, "sweep"), label=str(path), folder=path.resolve().parent)
+
+
+def read_toml(path: Path, what: str) -> dict:
+    """A sweep's or a fit's TOML file, parsed; a missing or malformed one is a one-line SceneError."""
     try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
+        return tomllib.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
-        raise SceneError(f"{path}: no such sweep file") from None
+        raise SceneError(f"{path}: no such {what} file") from None
     except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as error:
-        raise SceneError(f"{path}: cannot read the sweep: {error}") from None
-    return plan_from_dict(data, label=str(path), folder=path.resolve().parent)
+        raise SceneError(f"{path}: cannot read the {what}: {error}") from None
+
+
+def scene_source(data: dict, label: str, folder: Path) -> str:
+    """The ``scene`` key: a built-in name, or a scene file made absolute from ``folder``."""
+    scene = data.get("scene")
+    if not isinstance(scene, str):
+        raise SceneError(f"{label}: scene: give a built-in scene name or a scene file")
+    return str((folder / scene).resolve()) if (folder / scene).is_file() else scene
 
 
 def plan_from_dict(data: dict, *, label: str = "sweep", folder: Path = Path(".")) -> SweepPlan:
@@ -107,11 +119,7 @@ def plan_from_dict(data: dict, *, label: str = "sweep", folder: Path = Path(".")
     unknown = sorted(set(data) - _TOP_KEYS)
     if unknown:
         raise SceneError(f"{label}: unknown key {unknown[0]!r}; a sweep has {', '.join(sorted(_TOP_KEYS))}")
-    if not isinstance(data.get("scene"), str):
-        raise SceneError(f"{label}: scene: give a built-in scene name or a scene file")
-    scene = data["scene"]
-    if (folder / scene).is_file():
-        scene = str((folder / scene).resolve())
+    scene = scene_source(data, label, folder)
     mode = data.get("mode", "grid")
     if mode not in MODES:
         raise SceneError(f"{label}: mode: {mode!r} must be one of {', '.join(MODES)}")
