@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 EGL    := libegl1 libegl-mesa0 libgl1-mesa-dri
 
-.PHONY: run test bench peers images system validator browser viewer clean
+.PHONY: run test test-blender blender-addon bench peers images system validator browser viewer clean
 
 $(BIN)/clothsim: pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -36,11 +36,30 @@ viewer/node_modules: viewer/package-lock.json
 viewer: viewer/node_modules
 	npm run --prefix viewer --silent build
 
+# The Blender add-on as an extension zip (Blender 4.2+), with the tomli_w wheel its manifest names.
+ADDON_WHEEL := tomli_w==1.2.0
+dist/clothsim_blender.zip: $(wildcard blender/clothsim_blender/*) scripts/build_blender_addon.py $(BIN)/clothsim
+	$(BIN)/pip download --quiet --no-deps --only-binary=:all: --dest build/blender-wheels $(ADDON_WHEEL)
+	$(BIN)/python scripts/build_blender_addon.py build/blender-wheels $@
+
+blender-addon: dist/clothsim_blender.zip
+
+# Blender as a Python module, in its own environment: bpy pins its own numpy.
+BLENDER_VENV := .venv-blender
+$(BLENDER_VENV)/bin/pytest:
+	test -x $(BLENDER_VENV)/bin/python || $(PYTHON) -m venv $(BLENDER_VENV)
+	$(BLENDER_VENV)/bin/pip install --quiet 'bpy==5.0.1' 'pytest>=8.0'
+	touch $@
+
 run: $(BIN)/clothsim system
 	$(BIN)/clothsim run
 
 test: $(BIN)/clothsim system validator browser viewer/node_modules
 	$(BIN)/python -m pytest
+
+# The add-on installed into real Blender (bpy), baking with this checkout's clothsim.
+test-blender: $(BIN)/clothsim dist/clothsim_blender.zip $(BLENDER_VENV)/bin/pytest
+	CLOTHSIM_PYTHON=$(abspath $(BIN)/python) $(BLENDER_VENV)/bin/python -m pytest blender/tests
 
 bench: $(BIN)/clothsim system
 	$(BIN)/python benchmarks/step.py
@@ -64,4 +83,4 @@ images: $(BIN)/clothsim system
 	$(BIN)/python scripts/viewer_screenshot.py
 
 clean:
-	rm -rf out .pytest_cache
+	rm -rf out .pytest_cache dist build/blender-wheels

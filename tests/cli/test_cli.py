@@ -27,6 +27,13 @@ def test_default_scene_end_to_end(tmp_path, capsys, monkeypatch):
     assert report["spring_count"] == 11346
 
 
+def test_progress_lines_count_every_frame_on_stdout(tmp_path, capsys):
+    code, out, err = run_cli(capsys, "run", "--out", str(tmp_path), "--progress", "lines", "--set", "output.frames=3",
+                             "--set", "cloth.resolution=[6, 6]")  # fmt: skip
+    assert code == 0, err
+    assert out.splitlines()[:3] == ["frame 1/3", "frame 2/3", "frame 3/3"] and "simulating" not in err
+
+
 def test_scene_file_with_out_and_relaxation(tmp_path, capsys):
     scene = tmp_path / "drop.toml"
     scene.write_text('[cloth]\nresolution = [6, 6]\npin = ["edge:top"]\n[output]\nframes = 2\nformats = ["obj"]\n')

@@ -1,13 +1,16 @@
 """Automatic steps: stable for the explicit solver, small enough moves for every solver, fixed when asked."""
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
 from builders import grid_model
 
+from clothsim.sim.simulate import simulate
 from clothsim.sim.state import initial_state
-from clothsim.sim.steps import MOVE_FRACTION, STABILITY_MARGIN, StepPlan
+from clothsim.sim.steps import MOVE_FRACTION, RETAKES, STABILITY_MARGIN, StepPlan
+from clothsim.solvers.symplectic_euler import SolverSymplecticEuler
 
 LEAST = 4
 
@@ -48,3 +51,61 @@ def test_pinned_particles_do_not_count_and_relaxation_keeps_its_steps():
     assert plan(initial_state(model, v=v)) == LEAST
     relaxation = StepPlan(model, FRAME_DT, None, stable_time_step=math.inf, min_substeps=40, dynamic=False)
     assert relaxation(initial_state(model, v=v)) == 40
+
+
+
+class _Outrunning:
+    """A real solver whose self-collision reports a particle outrunning its step bound in chosen frames:
+    once per frame (the retaken frame is clean), or at every step."""
+
+    def __init__(self, frames: set[int], *, always: bool = False):
+        self.solver = SolverSymplecticEuler()
+        self.collisions = SimpleNamespace(capped=0)
+        self.frames, self.always, self.frame, self.reported = frames, always, 0, False
+
+    def begin_frame(self):
+        self.frame, self.reported = self.frame + 1, False
+
+    def step(self, model, state_in, state_out, dt):
+        self.solver.step(model, state_in, state_out, dt)
+        if self.frame in self.frames and (self.always or not self.reported):
+            self.collisions.capped, self.reported = 1, True
+
+
+def _run(model, solver, substeps, count=3):
+    frames = simulate(model, initial_state(model), solver, frame_dt=FRAME_DT, substeps=substeps, frame_count=count)
+    return [state.x.copy() for state in frames]
+
+
+def _plan(model):
+    return StepPlan(model, FRAME_DT, None, stable_time_step=1e-3, min_substeps=LEAST)
+
+
+def test_a_frame_that_outran_the_self_collision_bound_is_taken_again_with_twice_the_steps():
+    model = grid_model((6, 6), gravity=(0.0, 0.0, -9.81))
+    plan, solver = _plan(model), _Outrunning({2})
+    taken = []
+    retaken = _run(model, solver, plan)
+    assert solver.collisions.capped == 0
+
+    reference, frame = _plan(model), iter(range(1, 4))
+
+    def doubled_in_frame_2(state):
+        steps = reference(state)
+        taken.append(steps)
+        return 2 * steps if next(frame) == 2 else steps
+
+    expected = _run(model, SolverSymplecticEuler(), doubled_in_frame_2)
+    assert all(np.array_equal(a, b) for a, b in zip(retaken, expected))  # restarted from the frame's first state
+    assert not np.array_equal(_run(model, SolverSymplecticEuler(), _plan(model))[1], retaken[1])
+    assert plan.last == taken[-1]
+
+
+def test_retakes_stop_at_eight_times_the_steps_and_a_fixed_count_is_never_retaken():
+    model = grid_model((6, 6), gravity=(0.0, 0.0, -9.81))
+    plan, solver = _plan(model), _Outrunning({1}, always=True)
+    _run(model, solver, plan, count=1)
+    assert plan.last == plan.chosen * 2**RETAKES and solver.collisions.capped == 1  # left for the run to diagnose
+    fixed = _Outrunning({1})
+    assert all(np.array_equal(a, b) for a, b in zip(_run(model, fixed, 5), _run(model, SolverSymplecticEuler(), 5)))
+    assert fixed.collisions.capped == 1

@@ -31,6 +31,9 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                      help="override a scene key, e.g. --set solver.substeps=20 (repeatable)")  # fmt: skip
     run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument("--progress", choices=("bar", "lines"), default="bar",
+                     help="bar: on stderr; lines: 'frame K/N' on stdout after every frame, for programs "
+                     "that run clothsim (the Blender add-on)")  # fmt: skip
     run.add_argument("--checkpoint-every", type=int, default=0, metavar="N",
                      help="write trajectory.npz and checkpoint.npz every N frames")  # fmt: skip
     run.add_argument("--resume", action="store_true", help="continue the interrupted run in --out")
@@ -283,10 +286,12 @@ def _run(args: argparse.Namespace) -> int:
     out = args.out if args.out is not None else Path("out") / scene.name
     if args.checkpoint_every < 0:
         raise SceneError(f"--checkpoint-every: {args.checkpoint_every} must be >= 0 frames")
+    lines = args.progress == "lines" and not args.quiet
     result = run_scene(
         scene,
         out,
-        progress=not args.quiet,
+        progress=not args.quiet and not lines,
+        on_frame=(lambda done, total: print(f"frame {done}/{total}", flush=True)) if lines else None,
         log=lambda line: print(line, file=sys.stderr),
         checkpoint_every=args.checkpoint_every,
         resume=args.resume,

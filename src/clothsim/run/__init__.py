@@ -38,6 +38,7 @@ def run_scene(
     out_dir: str | Path,
     *,
     progress: bool = False,
+    on_frame: Callable[[int, int], None] | None = None,
     log: Callable[[str], None] = lambda message: None,
     checkpoint_every: int = 0,
     resume: bool = False,
@@ -53,6 +54,7 @@ def run_scene(
         scene: The validated scene.
         out_dir: Output folder.
         progress: Show a progress bar on stderr.
+        on_frame: Called with (frames done, frames in all) after every frame.
         log: Receives warnings, one line each.
         checkpoint_every: Also write trajectory.npz and checkpoint.npz every this many frames (0: never).
         resume: Continue from ``out_dir/checkpoint.npz``; the result is bit-identical to an
@@ -101,6 +103,8 @@ def run_scene(
                     rate = metrics.steps() / (time.perf_counter() - start)
                     bar.set_postfix_str(f"{rate:,.0f} steps/s", refresh=False)
                     bar.update(1)
+                if on_frame is not None:
+                    on_frame(frame, sim.frame_count)
                 if checkpoint_every and frame % checkpoint_every == 0 and frame < sim.frame_count:
                     recording.save(out)
                 if stop.signal_number is not None:

@@ -28,7 +28,9 @@ def simulate(
     """Yield the State after each of ``frame_count`` frames of ``substeps`` steps of ``frame_dt / substeps`` [s].
 
     ``substeps`` is a count, or a function of the state at a frame's start that returns that frame's count
-    (``clothsim.sim.steps.StepPlan``).
+    (``clothsim.sim.steps.StepPlan``). A function with a ``retake()`` method may have a frame taken again:
+    when a particle outran the self-collision step bound (the solver's ``collisions.capped``), the frame
+    restarts from its first state with the count ``retake()`` returns, until it returns None.
 
     Two buffers are swapped after every step, as in the original algorithm; ``state`` is not modified.
     Each yielded State is a snapshot the caller may keep. ``state`` is the state after
@@ -39,15 +41,27 @@ def simulate(
     if (fixed and substeps < 1) or frame_count < 0 or first_frame < 0 or not frame_dt > 0.0:
         raise ValueError("simulate needs substeps >= 1, frame_count >= 0, first_frame >= 0 and frame_dt > 0 [s]")
     origin = state.t - first_frame * frame_dt
-    current, spare = state.copy(), state.copy()
+    current, spare, start = state.copy(), state.copy(), state.copy()
     begin_frame = getattr(solver, "begin_frame", None)
+    retake = getattr(substeps, "retake", None)
+    collisions = getattr(solver, "collisions", None)
     for frame in range(first_frame + 1, first_frame + frame_count + 1):
         if begin_frame is not None:
             begin_frame()
         steps = substeps if fixed else substeps(current)
-        dt = frame_dt / steps
-        for _ in range(steps):
-            solver.step(model, current, spare, dt)
-            current, spare = spare, current
+        start.assign(current)
+        while True:
+            dt = frame_dt / steps
+            for _ in range(steps):
+                solver.step(model, current, spare, dt)
+                current, spare = spare, current
+            if retake is None or collisions is None or not collisions.capped:
+                break
+            more = retake()
+            if more is None:
+                break  # left for the caller to diagnose
+            collisions.capped = 0
+            current.assign(start)
+            steps = more
         current.t = origin + frame * frame_dt  # no drift from summing dt
         yield current.copy()

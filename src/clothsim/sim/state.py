@@ -43,6 +43,12 @@ class State:
                      bodies_x=self.bodies_x.copy(), bodies_q=self.bodies_q.copy(), bodies_v=self.bodies_v.copy(),
                      bodies_w=self.bodies_w.copy(), body_pose=self.body_pose.copy())  # fmt: skip
 
+    def assign(self, other: "State") -> None:
+        """Copy ``other`` (of the same model) into this state's own arrays."""
+        for name in ("x", "v", "collider_pose", "bodies_x", "bodies_q", "bodies_v", "bodies_w", "body_pose"):
+            getattr(self, name)[...] = getattr(other, name)
+        self.t = other.t
+
 
 def initial_state(model: Model, *, x: npt.ArrayLike | None = None, v: npt.ArrayLike | None = None) -> State:
     """Return a State at t = 0: the rest positions (or ``x`` [m]) and zero velocity (or ``v`` [m/s])."""

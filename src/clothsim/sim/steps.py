@@ -11,6 +11,8 @@ Automatic steps take the most of three counts:
   last one's solution; the further apart they are, the more sweeps it needs. Backward Euler and VBD take
   4; XPBD converges through its steps rather than its sweeps (Macklin et al. 2019) and takes 20.
 The count depends only on the state at the frame's start, so a resumed run chooses what the unbroken one did.
+A frame in which a particle still outran the self-collision step bound (its speed grew within the frame) is
+taken again from its start with twice the steps, up to ``RETAKES`` times (``retake``): deterministic too.
 """
 
 import math
@@ -22,6 +24,7 @@ from clothsim.sim.state import State
 
 STABILITY_MARGIN = 0.8
 MOVE_FRACTION = 0.5
+RETAKES = 3
 
 
 class StepPlan:
@@ -55,7 +58,7 @@ class StepPlan:
         self.least = min_substeps
         if math.isfinite(stable_time_step):
             self.least = max(self.least, math.ceil(frame_dt / (STABILITY_MARGIN * stable_time_step)))
-        self.last = self.fixed or self.least
+        self.last = self.chosen = self.fixed or self.least
 
     def __call__(self, state: State) -> int:
         """Return the steps of the frame that starts at ``state``."""
@@ -66,5 +69,12 @@ class StepPlan:
         if state.bodies_v.size:
             speed = max(speed, float(np.linalg.norm(state.bodies_v, axis=1).max()))
         reach = (speed + self.gravity * self.frame_dt) * self.frame_dt
-        self.last = max(self.least, math.ceil(reach / (MOVE_FRACTION * self.edge)))
+        self.last = self.chosen = max(self.least, math.ceil(reach / (MOVE_FRACTION * self.edge)))
+        return self.last
+
+    def retake(self) -> int | None:
+        """Return twice the steps for the frame just taken, to take it again; None for a fixed count or at the cap."""
+        if self.fixed is not None or self.last >= self.chosen * 2**RETAKES:
+            return None
+        self.last *= 2
         return self.last
