@@ -28,7 +28,9 @@ def clothsim_command(python: str, executable: str) -> list[str]:
         return [executable]
     found = shutil.which("clothsim")
     if found is None:
-        raise SetupError("clothsim is not on PATH: name its executable or Python in the add-on's preferences")
+        raise SetupError(
+            "the clothsim command is not on PATH: name it, or a Python with clothsim, in the add-on's preferences"
+        )
     return [found]
 
 

@@ -21,18 +21,20 @@ def recognise(vertices: np.ndarray) -> str:
     if np.count_nonzero(extent > tolerance) == 2:
         return "PLANE"
     offset = vertices - 0.5 * (low + high)
-    radius = np.linalg.norm(offset, axis=1)
-    if np.ptp(radius) < tolerance:
-        return "SPHERE"
     at_face = np.isclose(np.abs(offset), 0.5 * extent, atol=tolerance)
-    if at_face.all():
+    if at_face.all():  # every vertex a corner (a cube's are also all as far from its centre as a sphere's)
         return "BOX"
+    radius = np.linalg.norm(offset, axis=1)
+    if np.ptp(radius) < tolerance and abs(radius.max() - 0.5 * size) < tolerance:  # as far as the box reaches
+        return "SPHERE"
     ring = np.linalg.norm(offset[:, :2], axis=1)
     on_cap = at_face[:, 2]
     on_side = np.isclose(ring, 0.5 * extent[0], atol=tolerance)
     round_section = abs(extent[0] - extent[1]) < tolerance
     if round_section and (on_side | (on_cap & (ring < tolerance))).all():
         return "CYLINDER"
+    if at_face.any(axis=1).all():  # a subdivided cube
+        return "BOX"
     return "MESH"
 
 
