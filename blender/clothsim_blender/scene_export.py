@@ -54,13 +54,22 @@ def bake_folder(context, cloth) -> Path:
 
 
 def write_scene(context, cloth) -> BakePlan:
-    """Write the scene folder for ``cloth`` (the active mesh) and the objects that take part.
+    """Write the scene folder for ``cloth`` (the active mesh) and the objects that take part, as they are at
+    the first frame of the scene's range.
 
     Raises:
         ExportError: the cloth is not a mesh with faces, a setting cannot be expressed, or an override is malformed.
     """
     if cloth is None or cloth.type != "MESH":
         raise ExportError("make the cloth, a mesh object, the active object")
+    current = context.scene.frame_current
+    try:
+        return _write_scene(context, cloth)
+    finally:
+        context.scene.frame_set(current)
+
+
+def _write_scene(context, cloth) -> BakePlan:
     scene = context.scene
     settings = scene.clothsim
     folder = bake_folder(context, cloth)
@@ -72,8 +81,9 @@ def write_scene(context, cloth) -> BakePlan:
     frames = scene.frame_end - scene.frame_start
     if frames < 1:
         raise ExportError(f"the scene's frame range {scene.frame_start}-{scene.frame_end} holds no frame to simulate")
-    plan = BakePlan(folder=folder, scene=folder / SCENE_FILE, cloth=cloth, cloth_matrix=_matrix(cloth))
     matrices, deformed = _sample_motion(context, colliders + bodies)
+    scene.frame_set(scene.frame_start)
+    plan = BakePlan(folder=folder, scene=folder / SCENE_FILE, cloth=cloth, cloth_matrix=_matrix(cloth))
 
     description = {
         "name": _file_name(cloth.name),
@@ -103,9 +113,22 @@ def write_scene(context, cloth) -> BakePlan:
         del description["colliders"]
     if not description["bodies"]:
         del description["bodies"]
+    description = _tidy(description)
     _override(description, settings.overrides)
     _atomic_write(plan.scene, tomli_w.dumps(description).encode())
     return plan
+
+
+def _tidy(value):
+    """Blender's numbers are float32: write each as the shortest decimal that is the same float32 (0.3, not
+    0.30000001192092896), and NumPy's scalars as Python's."""
+    if isinstance(value, dict):
+        return {key: _tidy(item) for key, item in value.items()}
+    if isinstance(value, list | tuple):
+        return [_tidy(item) for item in value]
+    if isinstance(value, float | np.floating):
+        return float(np.format_float_positional(np.float32(value), unique=True, trim="0"))
+    return value
 
 
 def _override(description: dict, overrides: str) -> None:
@@ -222,24 +245,20 @@ def _solver(settings) -> dict:
 def _sample_motion(context, objects) -> tuple[dict[str, list[np.ndarray]], set[str]]:
     """Each object's world matrix at every frame of the range, and the names of those whose mesh deforms."""
     scene = context.scene
-    current = scene.frame_current
     matrices = {obj.name: [] for obj in objects}
     shapes_at_start, deformed = {}, set()
     frames = range(scene.frame_start, scene.frame_end + 1)
     probe = set(frames[:: max(1, len(frames) // 8)]) | {frames[-1]}
-    try:
-        for frame in frames:
-            scene.frame_set(frame)
-            depsgraph = context.evaluated_depsgraph_get()
-            for obj in objects:
-                matrices[obj.name].append(_matrix(obj))
-                if frame in probe and obj.name not in deformed:
-                    co = _vertices(obj.evaluated_get(depsgraph).data)
-                    start = shapes_at_start.setdefault(obj.name, co)
-                    if start.shape != co.shape or np.abs(start - co).max(initial=0.0) > 1e-6:
-                        deformed.add(obj.name)
-    finally:
-        scene.frame_set(current)
+    for frame in frames:
+        scene.frame_set(frame)
+        depsgraph = context.evaluated_depsgraph_get()
+        for obj in objects:
+            matrices[obj.name].append(_matrix(obj))
+            if frame in probe and obj.name not in deformed:
+                co = _vertices(obj.evaluated_get(depsgraph).data)
+                start = shapes_at_start.setdefault(obj.name, co)
+                if start.shape != co.shape or np.abs(start - co).max(initial=0.0) > 1e-6:
+                    deformed.add(obj.name)
     return matrices, deformed
 
 

@@ -2,7 +2,9 @@
 frame k, and a bad setting is one report line."""
 
 import subprocess
+import sys
 import tomllib
+from types import SimpleNamespace
 
 import bpy
 import numpy as np
@@ -175,3 +177,66 @@ def test_blender_s_primitives_are_recognised_as_clothsim_s_shapes(addon, scene, 
         bpy.ops.mesh.subdivide(number_cuts=3)
         bpy.ops.object.mode_set(mode="OBJECT")
         assert recognise(np.array([v.co[:] for v in obj.data.vertices]) * (2.0, 1.0, 0.5)) == "BOX"
+
+
+def test_a_deforming_collider_is_baked_at_its_first_shape_with_a_warning(scene, capfd):
+    scene.frame_end = 6
+    bpy.ops.mesh.primitive_cube_add(size=0.2, location=(0.0, 0.0, 0.2))
+    box = bpy.context.active_object
+    box.shape_key_add(name="Basis")
+    grown = box.shape_key_add(name="grown")
+    for point in grown.data:
+        point.co *= 1.5
+    grown.value = 0.0
+    grown.keyframe_insert("value", frame=1)
+    grown.value = 1.0
+    grown.keyframe_insert("value", frame=6)
+    cloth = _plane(2, 0.5)
+    _select(box, cloth, active=cloth)
+    assert bpy.ops.clothsim.bake() == {"FINISHED"}
+    assert "collider 'Cube' deforms" in capfd.readouterr().out
+    written = tomllib.loads(open(f"{_folder(scene, cloth)}/scene.toml").read())
+    assert written["colliders"][0]["size"] == pytest.approx([0.2, 0.2, 0.2])
+    assert written["gravity"] == [0.0, 0.0, -9.81] and written["cloth"]["thickness"] == 0.003  # float32 tidied
+
+
+class _Layout:
+    """Stands in for Blender's UILayout, which only a window has: checks every property the panel draws exists."""
+
+    use_property_split = False
+    scale_y = 1.0
+
+    def __init__(self):
+        self.drawn = []
+
+    def prop(self, data, name, **_):
+        assert name in data.bl_rna.properties, name
+        self.drawn.append(name)
+
+    def prop_search(self, data, name, search_data, search_name, **_):
+        assert name in data.bl_rna.properties and search_name in search_data.bl_rna.properties
+        self.drawn.append(name)
+
+    def operator(self, idname, **_):
+        assert getattr(bpy.ops.clothsim, idname.split(".")[1]).idname()
+
+    def label(self, **_):
+        pass
+
+    def box(self):
+        return self
+
+    def row(self):
+        return self
+
+
+@pytest.mark.parametrize("role", ["AUTO", "CLOTH", "COLLIDER", "BODY", "IGNORE"])
+def test_the_panel_draws_every_role_s_settings(addon, scene, role):
+    cloth = _plane(1, 0.5)
+    cloth.clothsim.role, cloth.clothsim.preset = role, "CUSTOM"
+    panel = sys.modules[f"{addon.__name__}.panel"].CLOTHSIM_PT_physics
+    layout = _Layout()
+    panel.draw(SimpleNamespace(layout=layout), bpy.context)
+    assert "solver" in layout.drawn and ("bend" in layout.drawn) == (role == "CLOTH")
+    assert ("mass" in layout.drawn) == (role == "BODY")
+    assert ("shape" in layout.drawn) == (role in ("AUTO", "COLLIDER", "BODY"))
