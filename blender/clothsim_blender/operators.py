@@ -19,7 +19,6 @@ def _start(context) -> tuple:
     """Write the scene and start clothsim on it: (plan, job)."""
     preferences = context.preferences.addons[__package__].preferences
     command = clothsim_command(bpy.path.abspath(preferences.python), bpy.path.abspath(preferences.executable))
-    cache.clear(context.active_object)  # a new bake starts from the poses of the last one
     plan = write_scene(context, context.active_object)
     return plan, Job(command, plan.scene, plan.folder / RUN_FOLDER)
 
@@ -81,16 +80,17 @@ class CLOTHSIM_OT_bake(bpy.types.Operator):
             self.report({"WARNING"}, f"clothsim: {line}")
         for line in job.warnings():
             self.report({"WARNING"}, f"clothsim: {line}")
-        if code == EXIT_INTERRUPTED:
-            self.report({"WARNING"}, "clothsim: bake cancelled; nothing was loaded")
-            return {"CANCELLED"}
-        if code != 0:
+        if code not in (0, EXIT_INTERRUPTED):
             self.report({"ERROR"}, job.message())
             return {"CANCELLED"}
+        cache.clear(plan.cloth)  # the last bake's cache and keyframes make way
         try:
             cache.load_result(context, plan, plan.folder / RUN_FOLDER)
         except (ExportError, OSError, KeyError, ValueError) as error:
             self.report({"ERROR"}, f"clothsim: cannot load {plan.folder / RUN_FOLDER}: {error}")
+            return {"CANCELLED"}
+        if code == EXIT_INTERRUPTED:
+            self.report({"WARNING"}, f"clothsim: cancelled after frame {job.done}; the frames up to it are loaded")
             return {"CANCELLED"}
         self.report({"INFO"}, f"clothsim: baked {job.total} frames into {plan.folder}")
         return {"FINISHED"}

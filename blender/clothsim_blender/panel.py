@@ -45,6 +45,7 @@ class CLOTHSIM_PT_physics(bpy.types.Panel):
         box.label(text="Simulation")
         box.prop(scene, "solver")
         box.prop(scene, "substeps")
+        box.prop(scene, "tolerance")
         box.prop(scene, "wind")
         box.prop(scene, "directory")
         box.prop(scene, "overrides")

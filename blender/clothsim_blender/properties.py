@@ -72,6 +72,10 @@ class ClothsimObject(bpy.types.PropertyGroup):
 class ClothsimScene(bpy.types.PropertyGroup):
     solver: EnumProperty(name="Solver", items=SOLVERS, default="DEFAULT")
     substeps: IntProperty(name="Steps per Frame", description="0: chosen by clothsim", default=0, min=0)
+    tolerance: FloatProperty(
+        name="Tolerance", description="A step has converged when the residual force is below this fraction of the "
+        "cloth's weight: smaller is more accurate and slower", default=1e-3, min=1e-8, max=1.0, precision=5,
+    )  # fmt: skip
     wind: FloatVectorProperty(name="Wind", description="Wind velocity [m/s]", subtype="VELOCITY", size=3)
     directory: StringProperty(
         name="Cache", description="Where bakes are written, one folder per cloth", default="//clothsim",

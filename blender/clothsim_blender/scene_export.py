@@ -23,6 +23,8 @@ from . import shapes
 
 SCENE_FILE = "scene.toml"
 CLOTH_FILE = "cloth.obj"
+DEFAULT_TOLERANCE = 1e-3
+"""clothsim's solver.tolerance, written only when another is asked for."""
 PIN_WEIGHT = 0.5
 """A vertex is pinned when its weight in the pin group is at least this."""
 
@@ -62,6 +64,9 @@ def write_scene(context, cloth) -> BakePlan:
     """
     if cloth is None or cloth.type != "MESH":
         raise ExportError("make the cloth, a mesh object, the active object")
+    if cloth.clothsim.role in ("COLLIDER", "BODY", "IGNORE"):
+        role = dict(COLLIDER="a collider", BODY="a rigid body", IGNORE="ignored")[cloth.clothsim.role]
+        raise ExportError(f"the active object {cloth.name!r} is marked as {role}: make the cloth the active object")
     current = context.scene.frame_current
     try:
         return _write_scene(context, cloth)
@@ -239,6 +244,8 @@ def _solver(settings) -> dict:
         solver["name"] = settings.solver
     if settings.substeps:
         solver["substeps"] = settings.substeps
+    if abs(settings.tolerance - DEFAULT_TOLERANCE) > 1e-12:
+        solver["tolerance"] = settings.tolerance
     return solver
 
 

@@ -110,6 +110,14 @@ def test_a_keyframed_collider_moves_in_the_scene_and_a_rigid_body_comes_back_as_
         assert np.allclose(ball.matrix_world.translation, trajectory["bodies_x"][frame - 1, 0], atol=1e-5)
     assert trajectory["bodies_x"][-1, 0, 2] < 0.6 - 0.01  # it fell
 
+    scene.clothsim.tolerance = 1e-4
+    assert bpy.ops.clothsim.bake() == {"FINISHED"}  # again: from the same start, over the last bake's keyframes
+    written = tomllib.loads(open(f"{_folder(scene, cloth)}/scene.toml").read())
+    assert written["bodies"][0]["center"] == pytest.approx([0.0, 0.0, 0.6], abs=1e-6) and len(cloth.modifiers) == 1
+    assert written["solver"]["tolerance"] == pytest.approx(1e-4)
+    scene.frame_set(1)
+    assert np.allclose(ball.matrix_world.translation, (0.0, 0.0, 0.6), atol=1e-6)
+
     assert bpy.ops.clothsim.clear() == {"FINISHED"}
     assert not cloth.modifiers and ball.animation_data.action is None
     assert np.allclose(ball.matrix_world.translation, (0.0, 0.0, 0.6))
@@ -145,6 +153,15 @@ def test_a_cloth_without_faces_is_one_report_line(scene):
     with pytest.raises(RuntimeError) as raised:
         bpy.ops.clothsim.bake()
     assert "the cloth 'Edges' has no faces" in _report(raised.value)
+
+
+def test_an_active_collider_is_not_baked_as_cloth(scene):
+    cloth = _plane(2, 1.0)
+    cloth.clothsim.role = "COLLIDER"
+    _select(cloth, active=cloth)
+    with pytest.raises(RuntimeError) as raised:
+        bpy.ops.clothsim.bake()
+    assert "is marked as a collider: make the cloth the active object" in _report(raised.value)
 
 
 def test_clothsim_s_own_error_is_one_report_line(scene):
