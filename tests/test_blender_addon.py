@@ -69,3 +69,11 @@ def test_a_missing_clothsim_says_which_preference_to_set(tmp_path):
     job_module = _module("job")
     with pytest.raises(job_module.SetupError, match="Python environment .*nowhere"):
         job_module.clothsim_command(str(tmp_path / "nowhere" / "python"), "")
+
+
+def test_a_clothsim_that_cannot_start_is_a_setup_error(tmp_path):
+    job_module = _module("job")
+    script = tmp_path / "clothsim"
+    script.write_text("not a program")  # not executable
+    with pytest.raises(job_module.SetupError, match="cannot start"):
+        job_module.Job(job_module.clothsim_command("", str(script)), _scene(tmp_path, 2), tmp_path / "run")

@@ -42,10 +42,14 @@ class Job:
         # Blender's own Python settings must not leak into another interpreter
         environment = {key: value for key, value in os.environ.items() if key not in ("PYTHONHOME", "PYTHONPATH")}
         group = {"start_new_session": True} if os.name == "posix" else {}
-        self.process = subprocess.Popen(
-            arguments, cwd=scene.parent, env=environment, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-            text=True, bufsize=1, **group,
-        )  # fmt: skip
+        shutil.rmtree(out, ignore_errors=True)  # no earlier run's trajectory may pass for this one's
+        try:
+            self.process = subprocess.Popen(
+                arguments, cwd=scene.parent, env=environment, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                text=True, bufsize=1, **group,
+            )  # fmt: skip
+        except OSError as error:
+            raise SetupError(f"cannot start {command[0]}: {error.strerror or error}") from None
         self.done, self.total = 0, 0
         self.errors: list[str] = []
         self._readers = [

@@ -83,6 +83,9 @@ class CLOTHSIM_OT_bake(bpy.types.Operator):
         if code not in (0, EXIT_INTERRUPTED):
             self.report({"ERROR"}, job.message())
             return {"CANCELLED"}
+        if code == EXIT_INTERRUPTED and not (plan.folder / RUN_FOLDER / "trajectory.npz").is_file():
+            self.report({"WARNING"}, "clothsim: cancelled before the first frame")
+            return {"CANCELLED"}
         cache.clear(plan.cloth)  # the last bake's cache and keyframes make way
         try:
             cache.load_result(context, plan, plan.folder / RUN_FOLDER)
