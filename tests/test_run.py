@@ -58,6 +58,15 @@ def test_inconsistent_scene_is_a_scene_error():
         build_simulation(load_scene("sphere", ["cloth.pin=['i:40']"]))
 
 
+def test_a_cloth_that_is_no_grid_is_continuum_by_default_under_every_dynamic_solver():
+    for solver in ("symplectic_euler", "implicit_euler"):
+        sim = build_simulation(load_scene("sphere", ['cloth.shape="disc"', f'solver.name="{solver}"']))
+        assert sim.model.spring_count == 0 and sim.model.continuum
+    assert build_simulation(load_scene("sphere")).model.spring_count == 11346  # a grid keeps the solver's springs
+    with pytest.raises(SceneError, match="springs model needs a grid"):
+        build_simulation(load_scene("sphere", ['cloth.shape="disc"', 'cloth.model="springs"']))
+
+
 def test_a_run_whose_steps_hit_the_iteration_cap_warns_once_naming_the_worst_frame(tmp_path):
     # a denim strip held level: one XPBD sweep a step cannot balance its weight
     overrides = ["solver.name=xpbd", "solver.max_iterations=1", "output.frames=4", "output.formats=['npz']"]

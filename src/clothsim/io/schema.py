@@ -96,7 +96,8 @@ class ClothSection(Section):
     model: Literal["springs", "continuum"] | None = Field(
         None,
         description="Elastic model: a spring network, or continuum membrane and bending; default continuum "
-        "for xpbd and implicit_euler, springs for relaxation and symplectic_euler",
+        "for xpbd, vbd, implicit_euler and any cloth that is not a grid, springs for relaxation and "
+        "symplectic_euler on a grid",
     )
     neighbourhood: Annotated[Literal[4, 8, 24], BeforeValidator(_integer)] = Field(
         24, description=f"Spring stencil of a grid, one of {NEIGHBOURHOODS} (springs model)"

@@ -55,7 +55,10 @@ def build_simulation(scene: Scene) -> Simulation:
     mesh, corner_uv = cloth_from_scene(scene)
     material = material_from_scene(scene)
     solver = make_solver(scene.solver.name, **_solver_parameters(scene))
-    continuum = (scene.cloth.model or solver.default_model) == "continuum"
+    # springs need a grid's stencil: any other cloth is continuum unless the scene says otherwise
+    on_grid = mesh.grid_resolution is not None
+    default_model = solver.default_model if on_grid or solver.name == "relaxation" else "continuum"
+    continuum = (scene.cloth.model or default_model) == "continuum"
     if not continuum and mesh.grid_resolution is None:
         raise SceneError('cloth.model: the springs model needs a grid cloth; use cloth.model = "continuum"')
     if continuum and solver.name == "relaxation":
