@@ -3,14 +3,13 @@
 Frame ``frame_start + k`` of the scene shows clothsim's frame k (k = 0: the cloth as it was baked).
 """
 
-import os
-import tempfile
 from pathlib import Path
 
 import bpy
 import numpy as np
 from mathutils import Matrix, Quaternion
 
+from .files import write_pc2
 from .scene_export import BakePlan, ExportError
 
 MODIFIER = "clothsim"
@@ -41,7 +40,7 @@ def load_result(context, plan: BakePlan, run: Path) -> None:
     inverse = np.linalg.inv(baked)
     local = (x.astype(np.float64) @ inverse[:3, :3].T + inverse[:3, 3]).astype("<f4")
     path = plan.folder / CACHE_FILE
-    _write_pc2(path, local)
+    write_pc2(path, local)
     _attach(context, cloth, path)
     for k, (obj, rest, centre) in enumerate(plan.bodies):
         _keyframe_body(context, obj, rest, centre, bodies_x[:, k], bodies_q[:, k])
@@ -63,21 +62,6 @@ def clear(cloth) -> None:
             bpy.data.actions.remove(action)
         obj.matrix_world = Matrix(np.reshape(settings.rest_matrix, (4, 4)).tolist())
         settings.baked_action = settings.previous_action = ""
-
-
-def _write_pc2(path: Path, x: np.ndarray) -> None:
-    """PC2: "POINTCACHE2\\0", version 1, points, start frame 0, one frame per sample, samples; then float32 xyz."""
-    header = b"POINTCACHE2\0" + np.array([1, x.shape[1]], "<i4").tobytes() + np.array([0.0, 1.0], "<f4").tobytes()
-    header += np.array([x.shape[0]], "<i4").tobytes()
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(header)
-            stream.write(x.tobytes())
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
 
 
 def _attach(context, cloth, path: Path) -> None:

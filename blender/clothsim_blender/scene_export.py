@@ -6,7 +6,6 @@ their own frame with their scale applied, placed by `translate` and `rotation`; 
 keyframe at every frame of the scene's range. The folder runs by itself: `clothsim run scene.toml`.
 """
 
-import os
 import re
 import shlex
 import tempfile
@@ -20,6 +19,7 @@ import tomli_w
 from mathutils import Matrix
 
 from . import shapes
+from .files import atomic_write, write_pc2
 
 SCENE_FILE = "scene.toml"
 CLOTH_FILE = "cloth.obj"
@@ -103,14 +103,13 @@ def _write_scene(context, cloth) -> BakePlan:
     }
     if any(settings.wind):
         description["forces"] = [{"type": "wind", "velocity": list(settings.wind)}]
+    shapes = _sample_shapes(context, [obj for obj in colliders if obj.name in deformed])
     for obj in colliders:
-        description["colliders"].append(_collider(context, obj, folder, matrices[obj.name], fps))
-        if obj.name in deformed:
-            plan.warnings.append(
-                f"collider {obj.name!r} deforms; clothsim's colliders are rigid, so it is baked with its shape at "
-                f"frame {scene.frame_start}"
-            )  # fmt: skip
+        description["colliders"].append(_collider(context, obj, folder, matrices[obj.name], fps, shapes.get(obj.name)))
     for obj in bodies:
+        if obj.name in deformed:
+            plan.warnings.append(f"rigid body {obj.name!r} deforms; it is baked with its shape at frame "
+                                 f"{scene.frame_start}")  # fmt: skip
         body, centre = _body(context, obj)
         description["bodies"].append(body)
         plan.bodies.append((obj, _matrix(obj), centre))
@@ -120,7 +119,7 @@ def _write_scene(context, cloth) -> BakePlan:
         del description["bodies"]
     description = _tidy(description)
     _override(description, settings.overrides)
-    _atomic_write(plan.scene, tomli_w.dumps(description).encode())
+    atomic_write(plan.scene, tomli_w.dumps(description).encode())
     return plan
 
 
@@ -216,7 +215,7 @@ def _cloth(obj, path: Path) -> dict:
         lines += [f"f {a}/{ua} {b}/{ub} {c}/{uc}" for (a, b, c), (ua, ub, uc) in zip(faces, corners)]
     else:
         lines += [f"f {a} {b} {c}" for a, b, c in faces]
-    _atomic_write(path, ("\n".join(lines) + "\n").encode())
+    atomic_write(path, ("\n".join(lines) + "\n").encode())
 
     cloth = {"mesh": path.name, "thickness": settings.thickness, "self_collision": settings.self_collision,
              "self_friction": settings.self_friction}  # fmt: skip
@@ -269,6 +268,25 @@ def _sample_motion(context, objects) -> tuple[dict[str, list[np.ndarray]], set[s
     return matrices, deformed
 
 
+def _sample_shapes(context, objects) -> dict[str, np.ndarray]:
+    """The evaluated vertices (armature, shape keys, modifiers) of each object in its own frame at every frame
+    of the range, shape (frames, V, 3)."""
+    scene = context.scene
+    shapes = {obj.name: [] for obj in objects}
+    for frame in range(scene.frame_start, scene.frame_end + 1) if objects else ():
+        scene.frame_set(frame)
+        depsgraph = context.evaluated_depsgraph_get()
+        for obj in objects:
+            co = _vertices(obj.evaluated_get(depsgraph).data)
+            if shapes[obj.name] and len(co) != len(shapes[obj.name][0]):
+                raise ExportError(f"collider {obj.name!r} has {len(co)} vertices at frame {frame} and "
+                                  f"{len(shapes[obj.name][0])} at frame {scene.frame_start}: a point cache needs "
+                                  "the same vertices throughout")  # fmt: skip
+            shapes[obj.name].append(co)
+    scene.frame_set(scene.frame_start)
+    return {name: np.stack(samples) for name, samples in shapes.items()}
+
+
 def _rotation_and_scale(matrix: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     location, rotation, scale = Matrix(matrix.tolist()).decompose()
     return np.array(rotation.to_matrix(), dtype=np.float64), np.array(scale, dtype=np.float64)
@@ -279,13 +297,17 @@ def _degrees(rotation: np.ndarray) -> list[float]:
     return [float(np.degrees(angle)) for angle in Matrix(rotation.tolist()).to_euler("XYZ")]
 
 
-def _collider(context, obj, folder: Path, matrices: list[np.ndarray], fps: float) -> dict:
+def _collider(context, obj, folder: Path, matrices: list[np.ndarray], fps: float, deforming) -> dict:
+    """The collider's scene entry; ``deforming`` holds its vertices at every frame (its own frame), or None."""
     settings = obj.clothsim
     evaluated = obj.evaluated_get(context.evaluated_depsgraph_get())
     rest = matrices[0]
     rotation, scale = _rotation_and_scale(rest)
     local = _vertices(evaluated.data) * scale
-    shape = settings.shape if settings.shape != "AUTO" else shapes.recognise(local)
+    if deforming is not None:
+        shape = "MESH"
+    else:
+        shape = settings.shape if settings.shape != "AUTO" else shapes.recognise(local)
     low, high = local.min(axis=0), local.max(axis=0)
     centre_local = 0.5 * (low + high)
     centre = rest[:3, 3] + rotation @ centre_local
@@ -298,9 +320,12 @@ def _collider(context, obj, folder: Path, matrices: list[np.ndarray], fps: float
             triangles = triangles[:, ::-1]
         lines = [f"v {a:.9g} {b:.9g} {c:.9g}" for a, b, c in local]
         lines += [f"f {a} {b} {c}" for a, b, c in triangles + 1]
-        _atomic_write(path, ("\n".join(lines) + "\n").encode())
+        atomic_write(path, ("\n".join(lines) + "\n").encode())
         entry.update(path=f"colliders/{path.name}", rotation=_degrees(rotation), translate=list(rest[:3, 3]))
         centre = rest[:3, 3]
+        if deforming is not None:  # the cache follows the rest OBJ's vertices, which are Blender's, in order
+            write_pc2(path.with_suffix(".pc2"), deforming * scale)
+            entry.update(animation=f"colliders/{path.stem}.pc2", animation_fps=fps)
     elif shape == "PLANE":
         axis = shapes.flat_axis(local)
         entry.update(point=list(centre), normal=list(rotation[:, axis]))
@@ -351,15 +376,3 @@ def _body(context, obj) -> tuple[dict, np.ndarray]:
     else:
         body["size"] = list(high - low)
     return body, centre
-
-
-def _atomic_write(path: Path, data: bytes) -> None:
-    """Write a file whole or not at all: a temporary name in the same folder, then a rename."""
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(data)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise

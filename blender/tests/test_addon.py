@@ -196,24 +196,32 @@ def test_blender_s_primitives_are_recognised_as_clothsim_s_shapes(addon, scene, 
         assert recognise(np.array([v.co[:] for v in obj.data.vertices]) * (2.0, 1.0, 0.5)) == "BOX"
 
 
-def test_a_deforming_collider_is_baked_at_its_first_shape_with_a_warning(scene, capfd):
-    scene.frame_end = 6
-    bpy.ops.mesh.primitive_cube_add(size=0.2, location=(0.0, 0.0, 0.2))
-    box = bpy.context.active_object
-    box.shape_key_add(name="Basis")
-    grown = box.shape_key_add(name="grown")
+def test_a_deforming_collider_goes_to_clothsim_as_a_point_cache_and_the_cloth_lands_on_its_last_shape(scene):
+    scene.frame_end = 31
+    bpy.ops.mesh.primitive_uv_sphere_add(radius=0.1, location=(0.0, 0.0, 0.2))
+    ball = bpy.context.active_object
+    ball.shape_key_add(name="Basis")
+    grown = ball.shape_key_add(name="grown")
     for point in grown.data:
-        point.co *= 1.5
+        point.co *= 2.0  # a radius of 0.2 m
     grown.value = 0.0
     grown.keyframe_insert("value", frame=1)
     grown.value = 1.0
-    grown.keyframe_insert("value", frame=6)
-    cloth = _plane(2, 0.5)
-    _select(box, cloth, active=cloth)
+    grown.keyframe_insert("value", frame=11)
+    cloth = _plane(12, 0.35)
+    _select(ball, cloth, active=cloth)
     assert bpy.ops.clothsim.bake() == {"FINISHED"}
-    assert "collider 'Cube' deforms" in capfd.readouterr().out
-    written = tomllib.loads(open(f"{_folder(scene, cloth)}/scene.toml").read())
-    assert written["colliders"][0]["size"] == pytest.approx([0.2, 0.2, 0.2])
+
+    folder = _folder(scene, cloth)
+    collider = tomllib.loads(open(f"{folder}/scene.toml").read())["colliders"][0]
+    assert collider["type"] == "mesh" and collider["animation"] == "colliders/Sphere.pc2"
+    cache = np.fromfile(f"{folder}/colliders/Sphere.pc2", dtype="<f4", offset=32).reshape(31, -1, 3)
+    assert np.linalg.norm(cache[0], axis=1).max() == pytest.approx(0.1, abs=1e-4)
+    assert np.linalg.norm(cache[-1], axis=1).max() == pytest.approx(0.2, abs=1e-4)
+    last = _world(cloth, scene.frame_end)
+    distance = np.linalg.norm(last - (0.0, 0.0, 0.2), axis=1)
+    assert distance.min() > 0.2 - 0.01 and distance.min() < 0.2 + 0.02  # outside the grown ball, on it
+    written = tomllib.loads(open(f"{folder}/scene.toml").read())
     assert written["gravity"] == [0.0, 0.0, -9.81] and written["cloth"]["thickness"] == 0.003  # float32 tidied
 
 

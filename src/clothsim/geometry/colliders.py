@@ -267,6 +267,45 @@ class ColliderMesh(ColliderBase):
         return self.vertices, self.triangles
 
 
+@dataclass(frozen=True)
+class ColliderDeformingMesh(ColliderBase):
+    """A triangle mesh whose vertices move: sampled positions over time, interpolated linearly.
+
+    Contact is against its moving triangles (``clothsim.sim.moving_mesh_contact``), not a distance field:
+    the distance kernels see it as far from everything.
+
+    Attributes:
+        vertices: Rest vertices in its own frame, scaled [m], shape (V, 3).
+        triangles: Its triangles, counter-clockwise seen from outside, shape (T, 3).
+        times: Sample times [s], increasing, shape (F,).
+        samples: Vertices at each sample in its own frame, scaled [m], shape (F, V, 3).
+        closed: Whether every edge has two triangles: then outside is the side the normals face.
+        translate: Where its frame's origin goes [m].
+        rotation: Rotation of its frame about the origin [deg, x then y then z].
+    """
+
+    vertices: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), dtype=np.int32))
+    times: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    samples: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3)))
+    closed: bool = True
+    translate: Vec3 = (0.0, 0.0, 0.0)
+    rotation: Vec3 = (0.0, 0.0, 0.0)
+    kind: ClassVar[int] = sdf.KIND_DEFORMING
+
+    def rest_pose(self):
+        return np.asarray(self.translate, dtype=np.float64), rotation_matrix_xyz(self.rotation)
+
+    def shape_params(self):
+        return np.zeros(sdf.COLLIDER_PARAM_WIDTH)
+
+    def features(self):
+        return np.zeros((0, FEATURE_WIDTH))
+
+    def surface(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.vertices, self.triangles
+
+
 def f_order(values: np.ndarray) -> FloatArray:
     """Flatten (nx, ny, nz) samples so that index ``i + nx (j + ny k)`` finds sample (i, j, k)."""
     return np.asarray(values, dtype=np.float64).ravel(order="F")

@@ -18,6 +18,8 @@ KIND_CYLINDER = 3  # params: radius, half height (capped, axis z)
 KIND_CAPSULE = 4  # params: radius, half length of the axis segment (axis z)
 KIND_TORUS = 5  # params: major radius, minor radius (ring in the xy plane)
 KIND_MESH = 6  # params: data offset, nx, ny, nz, origin x, y, z, spacing, signed (1) or unsigned (0)
+KIND_DEFORMING = 7  # a deforming mesh: no distance here; its moving triangles (clothsim.sim.moving_mesh_contact)
+FAR = 1e30  # the distance of a deforming mesh: every point clears it
 
 
 @njit(cache=True, inline="always")
@@ -89,6 +91,8 @@ def shape_sdf(kind, params, data, x, y, z):
         if length == 0.0:
             return -params[1], 0.0, 0.0, 1.0
         return length - params[1], ux * qr / length, uy * qr / length, qz / length
+    if kind == KIND_DEFORMING:
+        return FAR, 0.0, 0.0, 1.0
     return field_sdf(params, data, x, y, z)
 
 

@@ -27,6 +27,17 @@ def read_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
     return vertices, triangles
 
 
+def read_mesh_in_file_order(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
+    """Return ``(vertices (V, 3), triangles (T, 3) int32)`` with every vertex the file lists, in its order (the
+    order a point cache of the mesh follows); polygons triangulated, nothing merged.
+
+    Raises:
+        SceneError: as ``read_mesh``.
+    """
+    mesh = _load(path, process=False, maintain_order=True)
+    return np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int32)
+
+
 def read_cloth_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
     """Return the cloth in a mesh file (OBJ with or without vt, STL, PLY) with its per-corner UVs.
 
@@ -63,7 +74,7 @@ def read_cloth_mesh(path: str | Path) -> tuple[np.ndarray, np.ndarray, np.ndarra
     return vertices, triangles, corner_uv
 
 
-def _load(path: str | Path, *, process: bool):
+def _load(path: str | Path, *, process: bool, maintain_order: bool = False):
     """Return the trimesh of a mesh file with at least one triangle and finite vertices.
 
     Raises:
@@ -72,7 +83,9 @@ def _load(path: str | Path, *, process: bool):
     import trimesh
 
     try:
-        mesh = trimesh.load(Path(path), force="mesh", process=process)
+        # an OBJ's texture seams would split its vertices unless it keeps the file's order
+        order = {"maintain_order": True} if maintain_order and Path(path).suffix.lower() == ".obj" else {}
+        mesh = trimesh.load(Path(path), force="mesh", process=process, **order)
     except Exception as error:  # trimesh raises many kinds for malformed files
         raise SceneError(f"{path}: cannot read mesh: {error}") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:

@@ -54,8 +54,9 @@ def _resolve_paths(data: dict[str, Any], folder: Path) -> None:
     """Make relative mesh paths relative to the scene file's folder, so a scene runs from anywhere."""
     colliders = data.get("colliders")
     for collider in colliders if isinstance(colliders, list) else ():
-        if isinstance(collider, dict) and isinstance(collider.get("path"), str):
-            collider["path"] = str((folder / Path(collider["path"]).expanduser()).resolve())
+        for key in ("path", "animation"):
+            if isinstance(collider, dict) and isinstance(collider.get(key), str):
+                collider[key] = str((folder / Path(collider[key]).expanduser()).resolve())
     cloth = data.get("cloth")
     if isinstance(cloth, dict) and isinstance(cloth.get("mesh"), str):
         cloth["mesh"] = str((folder / Path(cloth["mesh"]).expanduser()).resolve())

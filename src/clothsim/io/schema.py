@@ -281,6 +281,15 @@ class MeshSection(ColliderBase):
     rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about the mesh origin, x then y then z [deg]")
     translate: Vec3 = Field((0.0, 0.0, 0.0), description="Where the mesh origin goes [m]")
     resolution: int = Field(64, ge=8, le=256, description="Distance-field nodes along the longest side")
+    animation: str | None = Field(
+        None,
+        description="A deforming mesh: a PC2 or MDD point cache in the path mesh's vertex order, or an OBJ sequence "
+        'pattern such as "walk/body_{:04d}.obj" (numbered from 0 or 1); relative to the scene file. Sample k is '
+        "at t = k / animation_fps (MDD: its own times), positions in between are interpolated linearly",
+    )
+    animation_fps: Positive | None = Field(
+        None, description="Samples per second of a PC2 cache or an OBJ sequence, default output.fps [1/s]"
+    )
 
     @field_validator("path")
     @classmethod
@@ -288,6 +297,22 @@ class MeshSection(ColliderBase):
         if not Path(path).is_file():
             raise ValueError("no such mesh file")
         return path
+
+    @field_validator("animation")
+    @classmethod
+    def _readable(cls, animation: str | None) -> str | None:
+        if animation is None:
+            return None
+        if "{" in animation:
+            try:
+                animation.format(0)
+            except (IndexError, KeyError, ValueError):
+                raise ValueError('an OBJ sequence pattern needs one number field such as {:04d}') from None
+        elif Path(animation).suffix.lower() not in (".pc2", ".mdd"):
+            raise ValueError("expected a .pc2 or .mdd point cache, or an OBJ sequence pattern with {}")
+        elif not Path(animation).is_file():
+            raise ValueError("no such point cache")
+        return animation
 
 
 ColliderSection = Annotated[

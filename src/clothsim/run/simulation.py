@@ -12,15 +12,23 @@ import numpy as np
 
 from clothsim.core.errors import SceneError
 from clothsim.core.linalg import rotation_matrix_xyz
-from clothsim.geometry.colliders import COLLIDERS, ColliderBase, ColliderMesh, Keyframe, Motion
+from clothsim.geometry.colliders import (
+    COLLIDERS,
+    ColliderBase,
+    ColliderDeformingMesh,
+    ColliderMesh,
+    Keyframe,
+    Motion,
+)  # fmt: skip
 from clothsim.geometry.disc import build_disc
-from clothsim.geometry.distance_field import build_distance_field
+from clothsim.geometry.distance_field import build_distance_field, is_closed
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
 from clothsim.geometry.pins import select_pinned
 from clothsim.geometry.stencil import NO_SPRINGS, SpringClass, Springs, grid_springs
+from clothsim.io.collider_animation import read_collider_animation
 from clothsim.io.fabrics import preset
-from clothsim.io.mesh import read_cloth_mesh, read_mesh
+from clothsim.io.mesh import read_cloth_mesh, read_mesh, read_mesh_in_file_order
 from clothsim.io.schema import ColliderBase as ColliderSectionBase
 from clothsim.io.schema import DragSection, MeshSection, Scene, WindSection
 from clothsim.sim.bodies import BODIES, BodyBase, body_volume
@@ -184,16 +192,30 @@ _MOTION_KEYS = {"type", "velocity", "angular_velocity", "keyframes"}
 
 
 def colliders_from_scene(scene: Scene) -> tuple[ColliderBase, ...]:
-    """Build the scene's colliders in order; mesh files are read and their distance fields sampled."""
-    return tuple(_collider(section, f"colliders[{k}]") for k, section in enumerate(scene.colliders))
+    """Build the scene's colliders in order; mesh files are read and their distance fields sampled, and a
+    deforming mesh's animation read."""
+    duration = scene.output.frames / scene.output.fps
+    return tuple(_collider(section, f"colliders[{k}]", scene.output.fps, duration)
+                 for k, section in enumerate(scene.colliders))  # fmt: skip
 
 
-def _collider(section: ColliderSectionBase, where: str) -> ColliderBase:
+def _collider(section: ColliderSectionBase, where: str, fps: float, duration: float) -> ColliderBase:
     motion = Motion(
         velocity=section.velocity,
         angular_velocity=section.angular_velocity,
         keyframes=tuple(Keyframe(t=key.t, center=key.center, rotation=key.rotation) for key in section.keyframes),
     )
+    if isinstance(section, MeshSection) and section.animation is not None:
+        vertices, triangles = read_mesh_in_file_order(section.path)
+        times, samples = read_collider_animation(section.animation, section.animation_fps or fps, len(vertices),
+                                                 duration, where=where)  # fmt: skip
+        scale = np.asarray(section.scale)
+        return ColliderDeformingMesh(
+            vertices=vertices * scale, triangles=triangles, times=times, samples=samples * scale,
+            closed=is_closed(triangles), translate=section.translate, rotation=section.rotation,
+            thickness=section.thickness, friction=section.friction, kinetic_friction=section.kinetic_friction,
+            motion=motion,
+        )  # fmt: skip
     if isinstance(section, MeshSection):
         vertices, triangles = read_mesh(section.path)
         vertices = vertices * np.asarray(section.scale)

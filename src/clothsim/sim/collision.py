@@ -1,11 +1,13 @@
 """The contacts every solver resolves after its own step: rigid bodies, cloth against bodies, cloth triangles
-against collider edges, cloth against itself."""
+against collider edges, cloth against deforming meshes, cloth against itself."""
 
 import time
 
+from clothsim.geometry.sdf import KIND_DEFORMING
 from clothsim.sim.bodies import advance_bodies, body_poses, collide_bodies, couple_cloth, yield_bodies
 from clothsim.sim.feature_contact import FeatureContactWorkspace, resolve_feature_contacts
 from clothsim.sim.model import Model
+from clothsim.sim.moving_mesh_contact import MovingMeshWorkspace, place_moving_meshes, resolve_moving_mesh_contacts
 from clothsim.sim.self_collision import SAFE_FRACTION, SEARCH_CAP, SelfCollisionWorkspace, resolve_self_collisions
 from clothsim.sim.state import State
 
@@ -15,7 +17,9 @@ class CollisionPass:
 
     Order within a step: the bodies move freely and are resolved against the colliders and each other
     (``clothsim.sim.bodies``); the cloth's step is then resolved against the bodies, both ways; then its
-    triangles against the colliders' edges (``clothsim.sim.feature_contact``); then the cloth against itself
+    triangles against the colliders' edges (``clothsim.sim.feature_contact``); then its particles against
+    deforming meshes' moving triangles (``clothsim.sim.moving_mesh_contact``, again after self-collision: a
+    body wins over the cloth's own layers); then the cloth against itself
     (``clothsim.sim.self_collision``), whose step bound must see every other move; last, a body the bound kept
     a particle from following gives way (``yield_bodies``).
 
@@ -25,6 +29,7 @@ class CollisionPass:
         self_rebuilds: Times the list was made since the last ``take_self_counts``.
         self_held: Most particles whose step the self-collision bound shortened in one step, since then.
         feature_contacts: Cloth triangles pushed off a collider's edge in the last step.
+        moving_contacts: Particles pushed off a deforming mesh's triangles in the last step.
         body_contacts: Contact points of bodies with colliders and each other in the last step.
         cloth_body_contacts: Cloth particles touching a body in the last step.
         capped: Most particles the self-collision speed cap held back in one step since the last ``runaway``.
@@ -36,6 +41,8 @@ class CollisionPass:
         self._model: Model | None = None
         self._self_work: SelfCollisionWorkspace | None = None
         self._feature_work: FeatureContactWorkspace | None = None
+        self._moving_work: list | None = None
+        self.moving_contacts = 0
         self.self_contacts = self.body_contacts = self.cloth_body_contacts = self.feature_contacts = 0
         self.self_pairs = self.self_rebuilds = self.self_held = 0
         self.seconds, self.steps = 0.0, 0
@@ -60,13 +67,21 @@ class CollisionPass:
                 model.body_params, model.collider_data, model.body_mass, model.body_inertia, model.body_friction, dt,
             )  # fmt: skip
         if self._model is not model:
-            self._model, self._self_work, self._feature_work = model, None, None
+            self._model, self._self_work, self._feature_work, self._moving_work = model, None, None, None
         if len(model.collider_features):
             if self._feature_work is None:
                 self._feature_work = FeatureContactWorkspace(model)
             resolve_feature_contacts(model, state_in.x, state_out.x, state_out.v, state_in.collider_pose,
                                      state_out.collider_pose, self._feature_work, dynamic=dynamic)  # fmt: skip
             self.feature_contacts = self._feature_work.contacts
+        if self._moving_work is None:
+            self._moving_work = [(c, MovingMeshWorkspace(collider, model.particle_count))
+                                 for c, collider in enumerate(model.colliders) if collider.kind == KIND_DEFORMING]
+        if self._moving_work:
+            place_moving_meshes(model, state_in.t, state_out.t, state_in.collider_pose, state_out.collider_pose,
+                                self._moving_work)  # fmt: skip
+            self.moving_contacts = resolve_moving_mesh_contacts(model, state_in.x, state_out.x, state_out.v, dt,
+                                                                self._moving_work)  # fmt: skip
         if model.self_collision:
             if self._self_work is None:
                 self._self_work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
@@ -77,6 +92,8 @@ class CollisionPass:
             self.self_rebuilds += work.lists - lists
             self.self_held = max(self.self_held, work.held)
             self.capped = max(self.capped, self._self_work.capped)
+            if self._moving_work:  # the bound may hold a particle back where the mesh has since moved
+                resolve_moving_mesh_contacts(model, state_in.x, state_out.x, state_out.v, dt, self._moving_work)
             if model.body_count:
                 yield_bodies(state_out.x, model.inv_mass, model.thickness, state_out.bodies_x, state_out.body_pose,
                              model.body_kind, model.body_params, model.collider_data)  # fmt: skip
