@@ -73,6 +73,7 @@ bench: $(BIN)/clothsim system
 	$(BIN)/python benchmarks/linear_solve.py
 	$(BIN)/python benchmarks/viewer.py
 	$(BIN)/python benchmarks/sweep.py
+	$(BIN)/python benchmarks/moving_mesh.py
 
 # clothsim against Warp, Newton, Taichi, pypbd and NumPy on one scene (their own environment): benchmarks/RESULTS.md
 peers: $(BIN)/clothsim

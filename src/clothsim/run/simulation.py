@@ -19,7 +19,7 @@ from clothsim.geometry.colliders import (
     ColliderMesh,
     Keyframe,
     Motion,
-)  # fmt: skip
+)
 from clothsim.geometry.disc import build_disc
 from clothsim.geometry.distance_field import build_distance_field, is_closed
 from clothsim.geometry.grid import build_grid
