@@ -48,32 +48,41 @@ frames = {frames}
     return lambda time: (np.interp(time, t, centre[:, 1]), np.interp(time, t, radius) * 0.996)
 
 
-def _deepest(folder, sphere, steps):
-    """Step the scene and return the deepest any vertex gets inside the sphere, and the farthest it is pushed."""
-    sim = build_simulation(load_scene(str(folder / "scene.toml")))
+def _deepest(folder, sphere, frames, overrides=()):
+    """Step the scene, each frame in the steps the solver chooses, and return the deepest any vertex gets inside
+    the sphere after any step, and the farthest the sheet is pushed."""
+    sim = build_simulation(load_scene(str(folder / "scene.toml"), list(overrides)))
     state, spare = sim.state.copy(), sim.state.copy()
-    dt = sim.frame_dt / 4
     deepest, pushed = -np.inf, 0.0
-    for _ in range(steps):
-        sim.solver.step(sim.model, state, spare, dt)
-        state, spare = spare, state
-        y, radius = sphere(state.t)
-        depth = radius - np.linalg.norm(state.x - (0.0, y, 0.5), axis=1)
-        deepest = max(deepest, float(depth.max()))
+    for _ in range(frames):
+        steps = sim.substeps(state)
+        for _ in range(steps):
+            sim.solver.step(sim.model, state, spare, sim.frame_dt / steps)
+            state, spare = spare, state
+            y, radius = sphere(state.t)
+            depth = radius - np.linalg.norm(state.x - (0.0, y, 0.5), axis=1)
+            deepest = max(deepest, float(depth.max()))
         pushed = max(pushed, float((state.x[:, 1] - sim.state.x[:, 1]).max()))
     return deepest, pushed
 
 
 def test_a_pulsing_sphere_moving_at_2_m_s_through_a_hanging_sheet_never_has_a_vertex_inside(tmp_path):
     sphere = _sphere_scene(tmp_path)
-    deepest, pushed = _deepest(tmp_path, sphere, 30 * 4)
+    deepest, pushed = _deepest(tmp_path, sphere, 30)
     assert deepest < 1e-4  # no vertex inside at any step (the contact keeps them 4 mm off the mesh)
     assert pushed > 0.2  # the ball carried the sheet along
 
 
+@pytest.mark.parametrize("solver", ["symplectic_euler", "xpbd", "vbd"])
+def test_every_dynamic_solver_keeps_the_sheet_out_of_the_ball(tmp_path, solver):
+    sphere = _sphere_scene(tmp_path)
+    deepest, pushed = _deepest(tmp_path, sphere, 20, [f'solver.name="{solver}"', 'solver.substeps="auto"'])
+    assert deepest < 1e-4 and pushed > 0.1
+
+
 def test_without_its_animation_the_same_mesh_stays_put_and_the_ball_would_pass_through(tmp_path):
     sphere = _sphere_scene(tmp_path, contact=False)
-    deepest, _ = _deepest(tmp_path, sphere, 30 * 4)
+    deepest, _ = _deepest(tmp_path, sphere, 30)
     assert deepest > 0.05  # the check above can fail: a static mesh leaves the moving ball's volume full of cloth
 
 
