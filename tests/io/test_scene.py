@@ -142,7 +142,14 @@ coefficient = 0.01
             "colliders[0].size[1]: 0 must be > 0 [m]",
         ),
         ('[[colliders]]\ntype = "torus"\nkeyframes = [{ t = 1.0 }, { t = 0.5 }]\n', "times must increase"),
-        ('[[colliders]]\ntype = "sphere"\nvelocity = [1, 0, 0]\nkeyframes = [{ t = 1.0 }]\n', "not both"),
+        (
+            '[[colliders]]\ntype = "sphere"\nvelocity = [1, 0, 0]\nkeyframes = [{ t = 1.0 }]\n',
+            "colliders[0]: give keyframes or velocity/angular_velocity, not both",  # the rule, not the whole table
+        ),
+        (
+            '[[colliders]]\ntype = "mesh"\npath = "my_scene.toml"\nanimation = "walk.abc"\n',
+            "walk.abc' expected a .pc2 or .mdd point cache, or an OBJ sequence pattern",
+        ),
         ('[[forces]]\ntype = "wind"\nvelocity = [1, 0, 0]\nmodel = "magic"\n', "forces[0].model: 'magic'"),
         (
             '[[forces]]\ntype = "drag"\ncoefficient = -1\n',

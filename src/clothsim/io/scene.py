@@ -147,6 +147,8 @@ def _describe(problem: dict[str, Any]) -> str:
     if kind == "missing":
         return f"{path}: required key is missing"
     unit = _UNIT.search(field.description or "") if field else None
+    if isinstance(problem["input"], dict):  # a table's own rule (keys that go together): the table is no value
+        return f"{path}: {_expected(problem)}"
     value = list(problem["input"]) if isinstance(problem["input"], tuple) else problem["input"]  # as written
     return f"{path}: {value!r} {_expected(problem)}" + (f" {unit.group(1)}" if unit else "")
 

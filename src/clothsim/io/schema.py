@@ -298,6 +298,12 @@ class MeshSection(ColliderBase):
             raise ValueError("no such mesh file")
         return path
 
+    @model_validator(mode="after")
+    def _animated(self):
+        if self.animation_fps is not None and self.animation is None:
+            raise ValueError("animation_fps needs an animation")
+        return self
+
     @field_validator("animation")
     @classmethod
     def _readable(cls, animation: str | None) -> str | None:
