@@ -303,7 +303,8 @@ class ColliderDeformingMesh(ColliderBase):
         return np.zeros((0, FEATURE_WIDTH))
 
     def surface(self) -> tuple[np.ndarray, np.ndarray]:
-        return self.vertices, self.triangles
+        """The mesh as it is at t = 0 (previews and exports do not follow its deformation yet)."""
+        return self.samples[0], self.triangles
 
 
 def f_order(values: np.ndarray) -> FloatArray:
