@@ -19,8 +19,8 @@ def _samples(count=5):
 
 
 def _write_obj(path, vertices):
-    path.write_text("".join(f"v {a} {b} {c}\n" for a, b, c in vertices) + "".join(f"f {a} {b} {c}\n"
-                                                                                  for a, b, c in FACES + 1))  # fmt: skip
+    faces = "".join(f"f {a} {b} {c}\n" for a, b, c in FACES + 1)
+    path.write_text("".join(f"v {a} {b} {c}\n" for a, b, c in vertices) + faces)
 
 
 def _caches(folder, x, fps=30.0):

@@ -275,7 +275,6 @@ class ColliderDeformingMesh(ColliderBase):
     the distance kernels see it as far from everything.
 
     Attributes:
-        vertices: Rest vertices in its own frame, scaled [m], shape (V, 3).
         triangles: Its triangles, counter-clockwise seen from outside, shape (T, 3).
         times: Sample times [s], increasing, shape (F,).
         samples: Vertices at each sample in its own frame, scaled [m], shape (F, V, 3).
@@ -284,7 +283,6 @@ class ColliderDeformingMesh(ColliderBase):
         rotation: Rotation of its frame about the origin [deg, x then y then z].
     """
 
-    vertices: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     triangles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3), dtype=np.int32))
     times: np.ndarray = field(default_factory=lambda: np.zeros(0))
     samples: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 3)))

@@ -211,7 +211,7 @@ def _collider(section: ColliderSectionBase, where: str, fps: float, duration: fl
                                                  duration, where=where)  # fmt: skip
         scale = np.asarray(section.scale)
         return ColliderDeformingMesh(
-            vertices=vertices * scale, triangles=triangles, times=times, samples=samples * scale,
+            triangles=triangles, times=times, samples=samples * scale,
             closed=is_closed(triangles), translate=section.translate, rotation=section.rotation,
             thickness=section.thickness, friction=section.friction, kinetic_friction=section.kinetic_friction,
             motion=motion,

@@ -25,6 +25,7 @@ import numpy as np
 from numba import njit, prange
 
 from clothsim.geometry.motion import to_world
+from clothsim.geometry.proximity import point_triangle_closest
 from clothsim.sim.model import Model
 
 SIGN_SAMPLES = 8  # subintervals of the step in which f's sign is tested
@@ -36,12 +37,12 @@ class MovingMeshWorkspace:
     """Buffers of one deforming collider, made once: its vertices at a step's ends and its spatial hash."""
 
     def __init__(self, collider, particle_count: int) -> None:
-        vertex_count, triangles = len(collider.vertices), np.ascontiguousarray(collider.triangles, dtype=np.int64)
+        first, triangles = collider.samples[0], np.ascontiguousarray(collider.triangles, dtype=np.int64)
         self.triangles = triangles
-        self.start = np.zeros((vertex_count, 3))
-        self.end = np.zeros((vertex_count, 3))
-        edges = np.linalg.norm(collider.vertices[triangles] - collider.vertices[np.roll(triangles, 1, axis=1)],
-                               axis=2)  # fmt: skip
+        self.start = np.zeros_like(first)
+        self.end = np.zeros_like(first)
+        self.end_time = np.nan  # the time ``end`` holds the vertices at
+        edges = np.linalg.norm(first[triangles] - first[np.roll(triangles, 1, axis=1)], axis=2)
         self.cell = max(float(edges.mean()), 2.0 * collider.thickness, 1e-6)
         self.buckets = 1 << int(np.ceil(np.log2(max(4 * len(triangles), 64))))
         self.bucket_start = np.zeros(self.buckets + 1, dtype=np.int64)
@@ -56,8 +57,12 @@ def place_moving_meshes(model: Model, t_in: float, t_out: float, pose_in, pose_o
     """Place each deforming collider's vertices at ``t_in`` and ``t_out`` [s] and hash its swept triangles.
     ``workspaces`` pairs collider indices with their ``MovingMeshWorkspace``."""
     for c, work in workspaces:
-        place_vertices(work.times, work.samples, t_in, pose_in[c], work.start)
+        if t_in == work.end_time:  # the last step ended where this one starts (not after a retaken frame)
+            work.start, work.end = work.end, work.start
+        else:
+            place_vertices(work.times, work.samples, t_in, pose_in[c], work.start)
         place_vertices(work.times, work.samples, t_out, pose_out[c], work.end)
+        work.end_time = t_out
         margin = model.collider_thickness[c]
         needed = hash_triangles(work.start, work.end, work.triangles, margin, work.cell, work.bucket_start,
                                 work.entries)  # fmt: skip
@@ -156,12 +161,20 @@ def hash_triangles(start, end, triangles, margin, cell, bucket_start, entries):
 
 
 @njit(cache=True, inline="always")
+def _at(start, end, s):
+    """The point a fraction s of the way from start to end."""
+    return start[0] + s * (end[0] - start[0]), start[1] + s * (end[1] - start[1]), start[2] + s * (end[2] - start[2])
+
+
+@njit(cache=True, inline="always")
 def _plane_side(s, p0, p1, a0, a1, b0, b1, c0, c1):
     """f(s): the particle's height over the triangle's plane at s in [0, 1], times twice the triangle's area."""
-    px, py, pz = p0[0] + s * (p1[0] - p0[0]), p0[1] + s * (p1[1] - p0[1]), p0[2] + s * (p1[2] - p0[2])
-    ax, ay, az = a0[0] + s * (a1[0] - a0[0]), a0[1] + s * (a1[1] - a0[1]), a0[2] + s * (a1[2] - a0[2])
-    ex, ey, ez = b0[0] + s * (b1[0] - b0[0]) - ax, b0[1] + s * (b1[1] - b0[1]) - ay, b0[2] + s * (b1[2] - b0[2]) - az
-    fx, fy, fz = c0[0] + s * (c1[0] - c0[0]) - ax, c0[1] + s * (c1[1] - c0[1]) - ay, c0[2] + s * (c1[2] - c0[2]) - az
+    px, py, pz = _at(p0, p1, s)
+    ax, ay, az = _at(a0, a1, s)
+    bx, by, bz = _at(b0, b1, s)
+    cx, cy, cz = _at(c0, c1, s)
+    ex, ey, ez = bx - ax, by - ay, bz - az
+    fx, fy, fz = cx - ax, cy - ay, cz - az
     nx, ny, nz = ey * fz - ez * fy, ez * fx - ex * fz, ex * fy - ey * fx
     return (px - ax) * nx + (py - ay) * ny + (pz - az) * nz
 
@@ -182,44 +195,6 @@ def _barycentric(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz):
         return -1.0, -1.0, -1.0  # degenerate: nothing is inside
     v = (d11 * d20 - d01 * d21) / denominator
     w = (d00 * d21 - d01 * d20) / denominator
-    return 1.0 - v - w, v, w
-
-
-@njit(cache=True, inline="always")
-def _closest_on_triangle(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz):
-    """Barycentric coordinates of the point of triangle abc closest to p (Ericson, Real-Time Collision
-    Detection, 5.1.5)."""
-    abx, aby, abz = bx - ax, by - ay, bz - az
-    acx, acy, acz = cx - ax, cy - ay, cz - az
-    apx, apy, apz = px - ax, py - ay, pz - az
-    d1 = abx * apx + aby * apy + abz * apz
-    d2 = acx * apx + acy * apy + acz * apz
-    if d1 <= 0.0 and d2 <= 0.0:
-        return 1.0, 0.0, 0.0
-    bpx, bpy, bpz = px - bx, py - by, pz - bz
-    d3 = abx * bpx + aby * bpy + abz * bpz
-    d4 = acx * bpx + acy * bpy + acz * bpz
-    if d3 >= 0.0 and d4 <= d3:
-        return 0.0, 1.0, 0.0
-    vc = d1 * d4 - d3 * d2
-    if vc <= 0.0 and d1 >= 0.0 and d3 <= 0.0:
-        v = d1 / (d1 - d3)
-        return 1.0 - v, v, 0.0
-    cpx, cpy, cpz = px - cx, py - cy, pz - cz
-    d5 = abx * cpx + aby * cpy + abz * cpz
-    d6 = acx * cpx + acy * cpy + acz * cpz
-    if d6 >= 0.0 and d5 <= d6:
-        return 0.0, 0.0, 1.0
-    vb = d5 * d2 - d1 * d6
-    if vb <= 0.0 and d2 >= 0.0 and d6 <= 0.0:
-        w = d2 / (d2 - d6)
-        return 1.0 - w, 0.0, w
-    va = d3 * d6 - d5 * d4
-    if va <= 0.0 and d4 - d3 >= 0.0 and d5 - d6 >= 0.0:
-        w = (d4 - d3) / ((d4 - d3) + (d5 - d6))
-        return 0.0, 1.0 - w, w
-    denominator = 1.0 / (va + vb + vc)
-    v, w = vb * denominator, vc * denominator
     return 1.0 - v - w, v, w
 
 
@@ -253,20 +228,19 @@ def _resolve(p0, p1, v, a0, a1, b0, b1, c0, c1, thickness, friction, closed, dt)
                 else:
                     high = middle
             s = high
-            u, vv, w = _barycentric(
-                p0[0] + s * (p1[0] - p0[0]), p0[1] + s * (p1[1] - p0[1]), p0[2] + s * (p1[2] - p0[2]),
-                a0[0] + s * (a1[0] - a0[0]), a0[1] + s * (a1[1] - a0[1]), a0[2] + s * (a1[2] - a0[2]),
-                b0[0] + s * (b1[0] - b0[0]), b0[1] + s * (b1[1] - b0[1]), b0[2] + s * (b1[2] - b0[2]),
-                c0[0] + s * (c1[0] - c0[0]), c0[1] + s * (c1[1] - c0[1]), c0[2] + s * (c1[2] - c0[2]),
-            )  # fmt: skip
+            px, py, pz = _at(p0, p1, s)
+            ax, ay, az = _at(a0, a1, s)
+            bx, by, bz = _at(b0, b1, s)
+            cx, cy, cz = _at(c0, c1, s)
+            u, vv, w = _barycentric(px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz)
             if min(u, vv, w) >= -INSIDE_TOLERANCE:
                 dx, dy, dz = side * nx, side * ny, side * nz
             else:
                 u = -1.0
             break
     if u < 0.0:  # no crossing: too close at the step's end?
-        u, vv, w = _closest_on_triangle(p1[0], p1[1], p1[2], a1[0], a1[1], a1[2], b1[0], b1[1], b1[2],
-                                        c1[0], c1[1], c1[2])  # fmt: skip
+        _, u, vv, w = point_triangle_closest(p1[0], p1[1], p1[2], a1[0], a1[1], a1[2], b1[0], b1[1], b1[2],
+                                             c1[0], c1[1], c1[2])  # fmt: skip
         rx = p1[0] - (u * a1[0] + vv * b1[0] + w * c1[0])
         ry = p1[1] - (u * a1[1] + vv * b1[1] + w * c1[1])
         rz = p1[2] - (u * a1[2] + vv * b1[2] + w * c1[2])
@@ -308,24 +282,23 @@ def push_particles(x_in, x_out, v_out, inv_mass, start, end, triangles, thicknes
             continue
         p0, p1, v = x_in[i], x_out[i], v_out[i]
         for _ in range(2):
-            ix0, ix1 = _cell(min(p0[0], p1[0]) - thickness, cell), _cell(max(p0[0], p1[0]) + thickness, cell)
-            iy0, iy1 = _cell(min(p0[1], p1[1]) - thickness, cell), _cell(max(p0[1], p1[1]) + thickness, cell)
-            iz0, iz1 = _cell(min(p0[2], p1[2]) - thickness, cell), _cell(max(p0[2], p1[2]) + thickness, cell)
-            for ix in range(ix0, ix1 + 1):
-                for iy in range(iy0, iy1 + 1):
-                    for iz in range(iz0, iz1 + 1):
+            lx, ly, lz = min(p0[0], p1[0]) - thickness, min(p0[1], p1[1]) - thickness, min(p0[2], p1[2]) - thickness
+            hx, hy, hz = max(p0[0], p1[0]) + thickness, max(p0[1], p1[1]) + thickness, max(p0[2], p1[2]) + thickness
+            ix0, iy0, iz0 = _cell(lx, cell), _cell(ly, cell), _cell(lz, cell)
+            for ix in range(ix0, _cell(hx, cell) + 1):
+                for iy in range(iy0, _cell(hy, cell) + 1):
+                    for iz in range(iz0, _cell(hz, cell) + 1):
                         b = _bucket(ix, iy, iz, buckets)
                         for e in range(bucket_start[b], bucket_start[b + 1]):
                             t = entries[e]
                             x0, y0, z0, x1, y1, z1 = _swept_box(start, end, triangles, t)
-                            # the triangle is tested in the first cell it shares with the particle's box only
-                            if (ix != max(ix0, _cell(x0 - thickness, cell)) or iy != max(iy0, _cell(y0 - thickness, cell))
-                                    or iz != max(iz0, _cell(z0 - thickness, cell))):  # fmt: skip
-                                continue
-                            if (x0 - thickness > max(p0[0], p1[0]) or x1 + thickness < min(p0[0], p1[0])
-                                    or y0 - thickness > max(p0[1], p1[1]) or y1 + thickness < min(p0[1], p1[1])
-                                    or z0 - thickness > max(p0[2], p1[2]) or z1 + thickness < min(p0[2], p1[2])):
-                                continue  # fmt: skip
+                            x0, y0, z0 = x0 - thickness, y0 - thickness, z0 - thickness
+                            x1, y1, z1 = x1 + thickness, y1 + thickness, z1 + thickness
+                            if x0 > hx or x1 < lx or y0 > hy or y1 < ly or z0 > hz or z1 < lz:
+                                continue  # the boxes miss (a triangle hashed to this bucket from another cell)
+                            first = (max(ix0, _cell(x0, cell)), max(iy0, _cell(y0, cell)), max(iz0, _cell(z0, cell)))
+                            if (ix, iy, iz) != first:
+                                continue  # tested in the first cell both boxes share
                             ta, tb, tc = triangles[t, 0], triangles[t, 1], triangles[t, 2]
                             if _resolve(p0, p1, v, start[ta], end[ta], start[tb], end[tb], start[tc], end[tc],
                                         thickness, friction, closed, dt):  # fmt: skip
