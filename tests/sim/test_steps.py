@@ -43,14 +43,19 @@ def test_no_particle_moves_more_than_a_fraction_of_an_edge(speed):
     assert steps == LEAST or reach / (steps - 1) > MOVE_FRACTION * model.mean_edge_length
 
 
-def test_pinned_particles_do_not_count_and_relaxation_keeps_its_steps():
+def test_a_pin_starts_still_a_moving_handle_counts_and_relaxation_keeps_its_steps():
     model = grid_model((6, 6), pinned=[0])
     v = np.zeros((model.particle_count, 3))
     v[0] = (1e3, 0.0, 0.0)
+    still = initial_state(model, v=v)
+    assert not still.v[0].any()
     plan = StepPlan(model, FRAME_DT, None, stable_time_step=math.inf, min_substeps=LEAST)
-    assert plan(initial_state(model, v=v)) == LEAST
+    assert plan(still) == LEAST
+    held = initial_state(model)
+    held.v[0] = v[0]  # a handle's particle, which every solver moves by dt v
+    assert plan(held) > 100 * LEAST
     relaxation = StepPlan(model, FRAME_DT, None, stable_time_step=math.inf, min_substeps=40, dynamic=False)
-    assert relaxation(initial_state(model, v=v)) == 40
+    assert relaxation(held) == 40
 
 
 

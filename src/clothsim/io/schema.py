@@ -69,6 +69,44 @@ class Section(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, strict=True)
 
 
+class HandleKeyframeSection(Section):
+    t: float = Field(ge=0, description="Time of this pose [s]")
+    offset: Vec3 = Field((0.0, 0.0, 0.0), description="Move of the held particles' rest centroid [m]")
+    rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about that centroid, x then y then z [deg]")
+
+
+def _selectors(value):
+    """One pin selector or a list of them."""
+    return [value] if isinstance(value, str) else value
+
+
+class HandleSection(Section):
+    pin: Annotated[list[str], BeforeValidator(_selectors)] = Field(
+        description='The particles held: a pin selector or a list of them, as cloth.pin ("within:R" included)'
+    )
+    keyframes: list[HandleKeyframeSection] = Field(
+        [], description="Poses over time, linear in the offset and slerp in the rotation; none: held still"
+    )
+    attach: str | None = Field(
+        None,
+        pattern=r"^(bodies|colliders)\[\d+\]$",
+        description='Follow an object rigidly from the particles\' offsets to it at t = 0: "bodies[K]" (two-way: the '
+        'body feels the cloth\'s pull and weight) or "colliders[K]"; instead of keyframes',
+    )
+    release: float | None = Field(None, ge=0, description="When the handle lets go [s]; default: never")
+
+    @model_validator(mode="after")
+    def _one_motion(self):
+        times = [key.t for key in self.keyframes]
+        if any(b <= a for a, b in zip(times, times[1:])):
+            raise ValueError("keyframes: times must increase")
+        if self.keyframes and self.attach is not None:
+            raise ValueError("give keyframes or attach, not both")
+        if not self.pin:
+            raise ValueError("pin: name the particles held")
+        return self
+
+
 class ClothSection(Section):
     shape: Literal["grid", "disc"] = Field(
         "grid", description="Cloth builder: a rectangular particle grid, or a disc with an isotropic triangulation"
@@ -104,6 +142,9 @@ class ClothSection(Section):
     )
     pin: list[str] = Field(
         [], description='Pinned particles: "edge:left", "corner:left-top", "i:A-B", "j:A-B" (grids), "index:K"'
+    )
+    handles: list[HandleSection] = Field(
+        [], description="Particles moved by keyframes or by a body or collider, and let go at release"
     )
     thickness: Positive = Field(
         0.003, description="Thickness: layers of the cloth are kept this far apart, rigid bodies half of it [m]"

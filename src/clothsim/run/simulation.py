@@ -33,6 +33,8 @@ from clothsim.io.schema import ColliderBase as ColliderSectionBase
 from clothsim.io.schema import DragSection, MeshSection, Scene, WindSection
 from clothsim.sim.bodies import BODIES, BodyBase, body_volume
 from clothsim.sim.forces import Force, ForceDrag, ForceWind, Gust
+from clothsim.sim.handle_driver import held
+from clothsim.sim.handles import TARGET_BODY, TARGET_COLLIDER, Handle, attached_handle, keyframed_handle
 from clothsim.sim.material import Material, spring_stiffness
 from clothsim.sim.model import Model, build_model
 from clothsim.sim.state import State, initial_state
@@ -100,6 +102,9 @@ def build_simulation(scene: Scene) -> Simulation:
         )
     except ValueError as error:
         raise SceneError(f"{scene.name}: {error}") from None
+    if scene.cloth.handles and not solver.dynamic:
+        raise SceneError(f"cloth.handles: the {solver.name} solver has no time to move handles; use another solver")
+    model = held(model, handles_from_scene(scene, model, pinned))
     frame_dt = 1.0 / scene.output.fps
     substeps = None if scene.solver.substeps == "auto" else scene.solver.substeps
     stable = solver.stable_time_step(model) if substeps is None and solver.dynamic else math.inf
@@ -112,6 +117,42 @@ def build_simulation(scene: Scene) -> Simulation:
                           min_substeps=solver.min_substeps, dynamic=solver.dynamic),  # fmt: skip
         frame_count=scene.output.frames,
     )
+
+
+def handles_from_scene(scene: Scene, model: Model, pinned: np.ndarray) -> tuple[Handle, ...]:
+    """Build the cloth's handles; an attached one takes its particles' offsets from its object's pose at t = 0.
+
+    Raises:
+        SceneError: A selector picks nothing or a particle already pinned or held, or an attach names no object.
+    """
+    start = initial_state(model)
+    holder = dict.fromkeys(pinned.tolist(), "cloth.pin")
+    handles = []
+    for k, section in enumerate(scene.cloth.handles):
+        where = f"cloth.handles[{k}]"
+        try:
+            particles = select_pinned(section.pin, model.grid_resolution, model.particle_count, x_rest=model.x_rest)
+        except ValueError as error:
+            raise SceneError(f"{where}.pin: {error}") from None
+        if not particles.size:
+            raise SceneError(f"{where}.pin: selects no particle")
+        for p in particles.tolist():
+            if p in holder:
+                raise SceneError(f"{where}.pin: particle {p} is also held by {holder[p]}")
+            holder[p] = where
+        release = math.inf if section.release is None else section.release
+        if section.attach is None:
+            keys = [(key.t, key.offset, key.rotation) for key in section.keyframes]
+            handles.append(keyframed_handle(particles, model.x_rest, keys, release))
+            continue
+        group, index = section.attach.rstrip("]").split("[")
+        bodies = group == "bodies"
+        objects, poses = (model.bodies, start.body_pose) if bodies else (model.colliders, start.collider_pose)
+        if int(index) >= len(objects):
+            raise SceneError(f"{where}.attach: there is no {section.attach}; the scene has {len(objects)} {group}")
+        target = TARGET_BODY if bodies else TARGET_COLLIDER
+        handles.append(attached_handle(particles, model.x_rest, target, int(index), poses[int(index)], release))
+    return tuple(handles)
 
 
 def _solver_parameters(scene: Scene) -> dict:

@@ -21,7 +21,10 @@ face between them is not.
 The cloth meets the bodies particle by particle (``couple_cloth``): each particle's step is swept in the
 body's frame (no tunnelling), the particle is kept ``thickness / 2`` off the surface, and the impulse
 it receives, with the effective mass of particle and body, is taken from the body: what the cloth
-receives, the body loses, so linear momentum balances to round-off.
+receives, the body loses, so linear momentum balances to round-off. A particle the body presses against a
+collider (inside its offset, the collider's normal against the body's) is pinched: it does not give way, so the
+body stops on it as on the collider, and Coulomb friction with it can take up to ``mu j_n`` of the body's slip
+(a box on a tablecloth is dragged by it as it would be; a particle's own mass would allow only its momentum).
 """
 
 from dataclasses import dataclass
@@ -147,7 +150,7 @@ def body_poses(x, q, v, w, pose):
 
 
 @njit(cache=True, inline="always")
-def _world_inverse_inertia(pose, inertia, out):
+def world_inverse_inertia(pose, inertia, out):
     """out = R diag(1 / I) R^T [1/(kg m^2)], shape (3, 3)."""
     for i in range(3):
         for j in range(3):
@@ -193,7 +196,7 @@ def advance_bodies(x_in, q_in, v_in, w_in, x_out, q_out, v_out, w_out, inertia, 
         q_out[b, 0], q_out[b, 1], q_out[b, 2], q_out[b, 3] = n0 / norm, n1 / norm, n2 / norm, n3 / norm
         pose[b, 0:3] = x_out[b]
         _rotation(q_out[b], pose[b, 3:12])
-        _world_inverse_inertia(pose[b], inertia[b], inverse)
+        world_inverse_inertia(pose[b], inertia[b], inverse)
         for i in range(3):
             w_out[b, i] = inverse[i, 0] * angular[0] + inverse[i, 1] * angular[1] + inverse[i, 2] * angular[2]
         pose[b, 12:15] = v_out[b]
@@ -211,7 +214,7 @@ def _effective_inverse_mass(inverse, rx, ry, rz, nx, ny, nz):
 
 
 @njit(cache=True, inline="always")
-def _apply_impulse(b, v, w, inverse, inv_mass, rx, ry, rz, jx, jy, jz):
+def apply_impulse(b, v, w, inverse, inv_mass, rx, ry, rz, jx, jy, jz):
     """Add the impulse j [N s] applied at offset r [m] to body b's velocity and angular velocity."""
     v[b, 0] += inv_mass * jx
     v[b, 1] += inv_mass * jy
@@ -341,9 +344,9 @@ def _push(contact, v, w, inverse, mass, pose, jx, jy, jz):
     """Apply the impulse j [N s] to body a at the contact point, and -j to body b."""
     a, b = int(contact[0]), int(contact[1])
     px, py, pz = contact[2], contact[3], contact[4]
-    _apply_impulse(a, v, w, inverse[a], 1.0 / mass[a], px - pose[a, 0], py - pose[a, 1], pz - pose[a, 2], jx, jy, jz)
+    apply_impulse(a, v, w, inverse[a], 1.0 / mass[a], px - pose[a, 0], py - pose[a, 1], pz - pose[a, 2], jx, jy, jz)
     if b >= 0:
-        _apply_impulse(b, v, w, inverse[b], 1.0 / mass[b], px - pose[b, 0], py - pose[b, 1], pz - pose[b, 2],
+        apply_impulse(b, v, w, inverse[b], 1.0 / mass[b], px - pose[b, 0], py - pose[b, 1], pz - pose[b, 2],
                        -jx, -jy, -jz)  # fmt: skip
 
 
@@ -363,7 +366,7 @@ def collide_bodies(x, v, w, pose, kind, params, mass, inertia, friction, restitu
                            collider_data, collider_pose, collider_thickness, collider_friction, contacts)  # fmt: skip
     inverse = np.empty((count, 3, 3))
     for b in range(count):
-        _world_inverse_inertia(pose[b], inertia[b], inverse[b])
+        world_inverse_inertia(pose[b], inertia[b], inverse[b])
     bounce_speed = 2.0 * dt * np.sqrt(gravity[0] ** 2 + gravity[1] ** 2 + gravity[2] ** 2)
     normal_total = np.zeros(found)
     tangent_total = np.zeros((found, 3))
@@ -425,9 +428,24 @@ def collide_bodies(x, v, w, pose, kind, params, mass, inertia, friction, restitu
     return found
 
 
+@njit(cache=True, inline="always")
+def _pinched(px, py, pz, nx, ny, nz, collider_kind, collider_params, data, collider_pose, collider_thickness):
+    """Whether a particle at p [m] pushed along n lies inside a collider's offset surface facing against n."""
+    for c in range(collider_kind.shape[0]):
+        lx, ly, lz = to_local(collider_pose[c], px, py, pz)
+        if sdf.shape_distance(collider_kind[c], collider_params[c], data, lx, ly, lz) >= collider_thickness[c] + SLOP:
+            continue
+        _, cx, cy, cz = sdf.shape_sdf(collider_kind[c], collider_params[c], data, lx, ly, lz)
+        cx, cy, cz = to_world_direction(collider_pose[c], cx, cy, cz)
+        if cx * nx + cy * ny + cz * nz < 0.0:
+            return True
+    return False
+
+
 @njit(cache=True)
 def couple_cloth(x_in, x_out, v_out, inv_mass, thickness, body_x, body_v, body_w, pose_in, pose_out, kind, params,
-                 data, mass, inertia, friction, dt):  # fmt: skip
+                 data, mass, inertia, friction, dt, collider_kind, collider_params, collider_pose,
+                 collider_thickness):  # fmt: skip
     """Cloth against bodies, particle by particle, with the reaction on the body (see the module docstring).
 
     Returns the number of particles in contact.
@@ -437,7 +455,7 @@ def couple_cloth(x_in, x_out, v_out, inv_mass, thickness, body_x, body_v, body_w
     inverse = np.empty((count, 3, 3))
     reach = np.empty(count)
     for b in range(count):
-        _world_inverse_inertia(pose_out[b], inertia[b], inverse[b])
+        world_inverse_inertia(pose_out[b], inertia[b], inverse[b])
         extent = (
             params[b, 0]
             if kind[b] == sdf.KIND_SPHERE
@@ -477,25 +495,28 @@ def couple_cloth(x_in, x_out, v_out, inv_mass, thickness, body_x, body_v, body_w
             if normal_speed >= 0.0:
                 continue
             inv_body = 1.0 / mass[b]
-            k = wp + inv_body + _effective_inverse_mass(inverse[b], rx, ry, rz, nx, ny, nz)
+            pinched = _pinched(px, py, pz, nx, ny, nz, collider_kind, collider_params, data, collider_pose,
+                               collider_thickness)  # fmt: skip
+            wq = 0.0 if pinched else wp
+            k = wq + inv_body + _effective_inverse_mass(inverse[b], rx, ry, rz, nx, ny, nz)
             j = -normal_speed / k
             tx, ty, tz = ux - normal_speed * nx, uy - normal_speed * ny, uz - normal_speed * nz
             speed = np.sqrt(tx * tx + ty * ty + tz * tz)
             jtx = jty = jtz = 0.0
             if speed > 0.0:
                 tx, ty, tz = tx / speed, ty / speed, tz / speed
-                kt = wp + inv_body + _effective_inverse_mass(inverse[b], rx, ry, rz, tx, ty, tz)
+                kt = wq + inv_body + _effective_inverse_mass(inverse[b], rx, ry, rz, tx, ty, tz)
                 jt = min(speed / kt, friction[b] * j)
                 jtx, jty, jtz = -jt * tx, -jt * ty, -jt * tz
             jx, jy, jz = j * nx + jtx, j * ny + jty, j * nz + jtz
-            v_out[p, 0] += wp * jx
-            v_out[p, 1] += wp * jy
-            v_out[p, 2] += wp * jz
+            v_out[p, 0] += wq * jx
+            v_out[p, 1] += wq * jy
+            v_out[p, 2] += wq * jz
             # friction moves the particle with the surface over this step
-            x_out[p, 0] += dt * wp * jtx
-            x_out[p, 1] += dt * wp * jty
-            x_out[p, 2] += dt * wp * jtz
-            _apply_impulse(b, body_v, body_w, inverse[b], inv_body, rx, ry, rz, -jx, -jy, -jz)
+            x_out[p, 0] += dt * wq * jtx
+            x_out[p, 1] += dt * wq * jty
+            x_out[p, 2] += dt * wq * jtz
+            apply_impulse(b, body_v, body_w, inverse[b], inv_body, rx, ry, rz, -jx, -jy, -jz)
         contacts += touched
     return contacts
 

@@ -5,6 +5,7 @@ import time
 
 from clothsim.geometry.sdf import KIND_DEFORMING
 from clothsim.sim.bodies import advance_bodies, body_poses, collide_bodies, couple_cloth, yield_bodies
+from clothsim.sim.contacts import project_particles
 from clothsim.sim.feature_contact import FeatureContactWorkspace, resolve_feature_contacts
 from clothsim.sim.model import Model
 from clothsim.sim.moving_mesh_contact import MovingMeshWorkspace, place_moving_meshes, resolve_moving_mesh_contacts
@@ -16,12 +17,14 @@ class CollisionPass:
     """Moves the bodies and resolves the contacts between bodies, colliders and cloth, after a solver's step.
 
     Order within a step: the bodies move freely and are resolved against the colliders and each other
-    (``clothsim.sim.bodies``); the cloth's step is then resolved against the bodies, both ways; then its
+    (``clothsim.sim.bodies``); the cloth's step is then resolved against the bodies, both ways, and a particle
+    a body pressed into a collider put back on the collider's side (the body gives way at the end); then its
     triangles against the colliders' edges (``clothsim.sim.feature_contact``); then its particles against
     deforming meshes' moving triangles (``clothsim.sim.moving_mesh_contact``, again after self-collision: a
     body wins over the cloth's own layers); then the cloth against itself
-    (``clothsim.sim.self_collision``), whose step bound must see every other move; last, a body the bound kept
-    a particle from following gives way (``yield_bodies``).
+    (``clothsim.sim.self_collision``), whose step bound must see every other move; last, a body gives way to the
+    particles it left closer than half the thickness: those a collider held or the bound kept from following
+    (``yield_bodies``).
 
     Attributes:
         self_contacts: Pairs of cloth features closer than the thickness in the last step.
@@ -65,7 +68,11 @@ class CollisionPass:
                 state_in.x, state_out.x, state_out.v, model.inv_mass, model.thickness, state_out.bodies_x,
                 state_out.bodies_v, state_out.bodies_w, state_in.body_pose, state_out.body_pose, model.body_kind,
                 model.body_params, model.collider_data, model.body_mass, model.body_inertia, model.body_friction, dt,
+                model.collider_kind, model.collider_params, state_out.collider_pose, model.collider_thickness,
             )  # fmt: skip
+            if self.cloth_body_contacts and len(model.colliders):  # a body pressed the cloth into a collider
+                project_particles(state_out.x, model.inv_mass, model.collider_kind, model.collider_params,
+                                  model.collider_data, state_out.collider_pose, model.collider_thickness)  # fmt: skip
         if self._model is not model:
             self._model, self._self_work, self._feature_work, self._moving_work = model, None, None, None
         if len(model.collider_features):
@@ -94,10 +101,9 @@ class CollisionPass:
             self.capped = max(self.capped, self._self_work.capped)
             if self._moving_work:  # the bound may hold a particle back where the mesh has since moved
                 resolve_moving_mesh_contacts(model, state_in.x, state_out.x, state_out.v, dt, self._moving_work)
-            if model.body_count:
-                yield_bodies(state_out.x, model.inv_mass, model.thickness, state_out.bodies_x, state_out.body_pose,
-                             model.body_kind, model.body_params, model.collider_data)  # fmt: skip
         if model.body_count:
+            yield_bodies(state_out.x, model.inv_mass, model.thickness, state_out.bodies_x, state_out.body_pose,
+                         model.body_kind, model.body_params, model.collider_data)  # fmt: skip
             body_poses(state_out.bodies_x, state_out.bodies_q, state_out.bodies_v, state_out.bodies_w,
                        state_out.body_pose)  # fmt: skip
         self.seconds += time.perf_counter() - start

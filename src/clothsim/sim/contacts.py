@@ -56,6 +56,14 @@ def project_out(px, py, pz, kind, params, data, pose, thickness):
     return px, py, pz
 
 
+@njit(cache=True, parallel=True)
+def project_particles(x, inv_mass, kind, params, data, pose, thickness):
+    """Move every free particle [m] to ``phi >= thickness`` of every collider (``project_out``), in place."""
+    for p in prange(x.shape[0]):
+        if inv_mass[p] > 0.0:
+            x[p, 0], x[p, 1], x[p, 2] = project_out(x[p, 0], x[p, 1], x[p, 2], kind, params, data, pose, thickness)
+
+
 @njit(cache=True, inline="always")
 def clears(kind, params, data, thickness, bx, by, bz, step_squared):
     """Return whether a step of squared length ``step_squared`` [m^2] ending at local b cannot reach the offset
@@ -202,8 +210,9 @@ def finish_step(x_in, x_out, v_out, inv_mass, dt, collider_kind, collider_params
             collider_thickness, collider_friction):  # fmt: skip
     """v' = (x' - x) / dt, then contact along the step: how backward Euler and VBD end a step."""
     for p in prange(x_in.shape[0]):
-        if inv_mass[p] == 0.0:
-            v_out[p, 0] = v_out[p, 1] = v_out[p, 2] = 0.0
+        if inv_mass[p] == 0.0:  # kinematic: no contact
+            for k in range(3):
+                v_out[p, k] = (x_out[p, k] - x_in[p, k]) / dt
             continue
         vx = (x_out[p, 0] - x_in[p, 0]) / dt
         vy = (x_out[p, 1] - x_in[p, 1]) / dt

@@ -211,15 +211,15 @@ def inertial_prediction(x, v, x_hat, x_start, inv_mass, gravity, triangles, vert
     """Backward Euler's inertial prediction ``x_hat = x + (dt v + dt^2 (g + f_ext / m)) / (1 + c dt)`` and its
     iterations' start ``x_start = x + dt v / (1 + c dt)`` [m], with the external forces at the step's start.
 
-    Pinned particles stay where they are in both. The start leaves gravity out: x_hat itself strains the
-    cloth next to its pins by dt^2 g, which the iterations would first have to undo.
+    Kinematic particles (pins, handles) move by dt v in both, undamped. The start leaves gravity out: x_hat
+    itself strains the cloth next to its pins by dt^2 g, which the iterations would first have to undo.
     """
     damp = 1.0 / (1.0 + damping * dt)
     for p in prange(x.shape[0]):
         w = inv_mass[p]
         if w == 0.0:
             for k in range(3):
-                x_hat[p, k] = x_start[p, k] = x[p, k]
+                x_hat[p, k] = x_start[p, k] = x[p, k] + dt * v[p, k]
             continue
         fx, fy, fz = 0.0, 0.0, 0.0
         if force_kind.shape[0]:

@@ -15,6 +15,7 @@ from clothsim.geometry.topology import colour_groups, edge_quads, feature_owners
 from clothsim.sim.bending import fibre_elements, hinge_angle_to_warp, hinge_weights
 from clothsim.sim.bodies import BODY_STATE_WIDTH, BodyBase
 from clothsim.sim.forces import Force, pack_forces
+from clothsim.sim.handles import Handle
 from clothsim.sim.material import Material
 
 
@@ -93,6 +94,8 @@ class Model:
         body_friction: Coulomb coefficients [-], shape (body_count,).
         body_restitution: Coefficients of restitution [-], shape (body_count,).
         body_initial: x [m], q, v [m/s], w [rad/s] at t = 0, shape (body_count, BODY_STATE_WIDTH).
+        handles: Particles moved by keyframes or by a collider or body (``clothsim.sim.handles``), pinned
+            (inverse mass 0) while held; added by ``clothsim.sim.handle_driver.held``.
     """
 
     x_rest: Vec3Array
@@ -159,6 +162,7 @@ class Model:
     body_friction: FloatArray
     body_restitution: FloatArray
     body_initial: FloatArray
+    handles: tuple[Handle, ...] = ()
 
     @property
     def particle_count(self) -> int:

@@ -49,6 +49,9 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
 5. The bound is applied last (displacements relative to u longer than it are shortened; then step 3's
    check again), then the velocities of a dynamic solver change by ``dx / dt``.
 
+Kinematic particles (a handle's, ``clothsim.sim.handles``) are bounded like the others, so the guarantee holds
+for them too: where the bound holds one back, its handle's next step brings it back to its path.
+
 Next to another layer d away a vertex's step is held to ``SAFE_FRACTION * d`` once the two sides' reaches
 could close d; steps that could not are left alone.
 """
@@ -433,12 +436,12 @@ def _screen(x_in, x_out, x_listed, inv_mass, edges, listed, slack, cap, margin, 
         _mean_move(x_in, x_out, inv_mass, move)
     capped = 0
     for p in range(x_in.shape[0]):
+        dx = x_out[p, 0] - x_in[p, 0] - move[0]
+        dy = x_out[p, 1] - x_in[p, 1] - move[1]
+        dz = x_out[p, 2] - x_in[p, 2] - move[2]
+        relative = np.sqrt(dx * dx + dy * dy + dz * dz)
         reach[p] = 0.0
-        if inv_mass[p] > 0.0:
-            dx = x_out[p, 0] - x_in[p, 0] - move[0]
-            dy = x_out[p, 1] - x_in[p, 1] - move[1]
-            dz = x_out[p, 2] - x_in[p, 2] - move[2]
-            relative = np.sqrt(dx * dx + dy * dy + dz * dz)
+        if inv_mass[p] > 0.0 or relative > 0.0:  # a pin stays (u = 0 with one), a handle's particle moves
             reach[p] = min(relative + slack, cap)
             capped += relative > cap
     if not listed:

@@ -3,6 +3,7 @@
 from collections.abc import Callable, Iterator
 from typing import Protocol
 
+from clothsim.sim.handle_driver import HandleDriver
 from clothsim.sim.model import Model
 from clothsim.sim.state import State
 
@@ -32,6 +33,9 @@ def simulate(
     when a particle outran the self-collision step bound (the solver's ``collisions.capped``), the frame
     restarts from its first state with the count ``retake()`` returns, until it returns None.
 
+    Before each step a model with handles moves their particles (``clothsim.sim.handle_driver``); a handle's
+    release swaps in a new model for the rest of the run, which a retaken frame undoes.
+
     Two buffers are swapped after every step, as in the original algorithm; ``state`` is not modified.
     Each yielded State is a snapshot the caller may keep. ``state`` is the state after
     ``first_frame`` frames: frame k ends at exactly ``t0 + k frame_dt`` with the same ``t0``, so a
@@ -45,14 +49,18 @@ def simulate(
     begin_frame = getattr(solver, "begin_frame", None)
     retake = getattr(substeps, "retake", None)
     collisions = getattr(solver, "collisions", None)
+    driver = HandleDriver(model) if model.handles else None
     for frame in range(first_frame + 1, first_frame + frame_count + 1):
         if begin_frame is not None:
             begin_frame()
         steps = substeps if fixed else substeps(current)
         start.assign(current)
+        frame_model = model
         while True:
             dt = frame_dt / steps
             for _ in range(steps):
+                if driver is not None:
+                    model = driver.prepare(model, current, dt)
                 solver.step(model, current, spare, dt)
                 current, spare = spare, current
             if retake is None or collisions is None or not collisions.capped:
@@ -62,6 +70,7 @@ def simulate(
                 break  # left for the caller to diagnose
             collisions.capped = 0
             current.assign(start)
+            model = frame_model
             steps = more
         current.t = origin + frame * frame_dt  # no drift from summing dt
         yield current.copy()

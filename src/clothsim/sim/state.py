@@ -51,14 +51,18 @@ class State:
 
 
 def initial_state(model: Model, *, x: npt.ArrayLike | None = None, v: npt.ArrayLike | None = None) -> State:
-    """Return a State at t = 0: the rest positions (or ``x`` [m]) and zero velocity (or ``v`` [m/s])."""
+    """Return a State at t = 0: the rest positions (or ``x`` [m]) and zero velocity (or ``v`` [m/s], zero on pinned
+    particles); keyframed handles' particles where their first pose holds them."""
     shape = (model.particle_count, 3)
     x0 = np.array(model.x_rest if x is None else x, dtype=np.float64, order="C").reshape(shape)
     v0 = np.zeros(shape) if v is None else np.array(v, dtype=np.float64, order="C").reshape(shape)
+    v0[model.inv_mass == 0.0] = 0.0  # a kinematic particle moves by its velocity: a pin, or a handle, starts still
     initial = model.body_initial
     state = State(x=x0, v=v0, t=0.0, collider_pose=np.empty((len(model.colliders), POSE_WIDTH)),
                   bodies_x=initial[:, 0:3].copy(), bodies_q=initial[:, 3:7].copy(), bodies_v=initial[:, 7:10].copy(),
                   bodies_w=initial[:, 10:13].copy(), body_pose=np.empty((model.body_count, POSE_WIDTH)))  # fmt: skip
+    for handle in model.handles:
+        handle.place(state.x, 0.0)
     update_collider_poses(model, state)
     body_poses(state.bodies_x, state.bodies_q, state.bodies_v, state.bodies_w, state.body_pose)
     return state

@@ -4,7 +4,7 @@ Automatic steps take the most of three counts:
 - stability: ``frame_dt / (STABILITY_MARGIN * dt_stable)``, with the solver's rest-state limit (only the
   explicit solver has one); the margin covers the geometric stiffness that tension adds, which the
   rest-state estimate leaves out;
-- accuracy: the fastest particle, or rigid body, moves at most ``MOVE_FRACTION`` of the cloth's mean edge
+- accuracy: the fastest particle, rigid body or handle, moves at most ``MOVE_FRACTION`` of the cloth's mean edge
   per step, with the speed it can gain from gravity during the frame added; contact and self-collision
   then see each step's motion as a small fraction of a cell;
 - the solver's ``min_substeps``: its convergence budget. A step of an iterative solver starts from the
@@ -52,7 +52,7 @@ class StepPlan:
         self.frame_dt, self.fixed = frame_dt, substeps
         if substeps is None and not dynamic:
             self.fixed = min_substeps
-        self.free = model.inv_mass > 0.0
+        self.handles = model.handles
         self.gravity = float(np.linalg.norm(model.gravity))
         self.edge = model.mean_edge_length
         self.least = min_substeps
@@ -65,7 +65,9 @@ class StepPlan:
         if self.fixed is not None:
             self.last = self.fixed
             return self.last
-        speed = float(np.sqrt(np.max(np.einsum("ij,ij->i", state.v[self.free], state.v[self.free]), initial=0.0)))
+        speed = float(np.sqrt(np.max(np.einsum("ij,ij->i", state.v, state.v), initial=0.0)))  # pins have v = 0
+        t1 = state.t + self.frame_dt
+        speed = max([speed, *(handle.peak_speed(state.t, t1) for handle in self.handles)])
         if state.bodies_v.size:
             speed = max(speed, float(np.linalg.norm(state.bodies_v, axis=1).max()))
         reach = (speed + self.gravity * self.frame_dt) * self.frame_dt

@@ -10,7 +10,8 @@ Rules for writing a new solver:
 2. ``step(model, state_in, state_out, dt)`` reads ``state_in`` and writes every field of
    ``state_out`` (``x``, ``v``, ``t = state_in.t + dt``). It never mutates ``model`` or ``state_in``
    and allocates nothing: the work happens in compiled kernels over the Model's flat arrays.
-3. Pinned particles (``inv_mass == 0``) keep their position exactly.
+3. Kinematic particles (``inv_mass == 0``) move by ``dt v``: a pin (``v = 0``) keeps its position exactly, and a
+   handle (``clothsim.sim.handles``) reaches the place its velocity was set to bring it to.
 4. After a step no particle lies deeper than a collider's thickness inside it.
 5. ``run_warnings(model, frame_dt, substeps)`` states, before a run, why the run may go wrong (a time
    step above the stability limit, ignored inputs); its docstring states the solver's stability limit.

@@ -94,11 +94,10 @@ def symplectic_euler_kernel(
     damp = 1.0 / (1.0 + damping * dt)
     for p in prange(x_in.shape[0]):
         w = inv_mass[p]
-        if w == 0.0:
-            x_out[p, 0], x_out[p, 1], x_out[p, 2] = x_in[p, 0], x_in[p, 1], x_in[p, 2]
-            v_out[p, 0] = 0.0
-            v_out[p, 1] = 0.0
-            v_out[p, 2] = 0.0
+        if w == 0.0:  # kinematic: a pin (v = 0) or a handle
+            for k in range(3):
+                x_out[p, k] = x_in[p, k] + dt * v_in[p, k]
+                v_out[p, k] = v_in[p, k]
             continue
         # elastic and external forces
         fx, fy, fz = spring_force(p, x_in, neighbour_offset, neighbour, neighbour_rest_length, neighbour_stiffness)

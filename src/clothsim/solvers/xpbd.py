@@ -172,12 +172,13 @@ class SolverXPBD:
 @njit(cache=True, parallel=True)
 def _predict(x_in, v_in, x, x_hat, inv_mass, gravity, triangles, vertex_triangle_offset, vertex_triangle,
              force_kind, force_params, force_gusts, t, dt):  # fmt: skip
-    """x = x_hat = x_in + dt v + dt^2 (g + f_ext / m), gravity and external forces explicit; pins stay."""
+    """x = x_hat = x_in + dt v + dt^2 (g + f_ext / m), gravity and external forces explicit; kinematic particles
+    (pins, handles) move by dt v."""
     for p in prange(x_in.shape[0]):
         w = inv_mass[p]
         if w == 0.0:
             for k in range(3):
-                x[p, k] = x_hat[p, k] = x_in[p, k]
+                x[p, k] = x_hat[p, k] = x_in[p, k] + dt * v_in[p, k]
             continue
         fx, fy, fz = 0.0, 0.0, 0.0
         if force_kind.shape[0]:
@@ -220,10 +221,9 @@ def _finish(x_in, x, v_out, inv_mass, damping, dt, collider_kind, collider_param
     """v = (x - x_in) / dt damped by 1 / (1 + c dt), then contact along the step."""
     damp = 1.0 / (1.0 + damping * dt)
     for p in prange(x_in.shape[0]):
-        if inv_mass[p] == 0.0:
-            v_out[p, 0] = 0.0
-            v_out[p, 1] = 0.0
-            v_out[p, 2] = 0.0
+        if inv_mass[p] == 0.0:  # kinematic: undamped, no contact
+            for k in range(3):
+                v_out[p, k] = (x[p, k] - x_in[p, k]) / dt
             continue
         vx = (x[p, 0] - x_in[p, 0]) / dt * damp
         vy = (x[p, 1] - x_in[p, 1]) / dt * damp
