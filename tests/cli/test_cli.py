@@ -69,6 +69,15 @@ def test_check_validates_without_running(tmp_path, capsys):
         (["check", "--set", "cloth.pin=['edge:middle']"], "edge must be one of"),
         (["run", "--frobnicate"], "unrecognized arguments: --frobnicate"),
         (["launch"], "invalid choice: 'launch'"),
+        (["check", "pickup", "--set", "cloth.pin=['corner:right-top']"],
+         "cloth.handles[0].pin: particle 440 is also held by cloth.pin"),
+        (["check", "pickup", "--set", "cloth.handles[0].attach='colliders[5]'"], "give keyframes or attach, not both"),
+        (["check", "tablecloth", "--set", "cloth.handles=[{pin = 'edge:left', attach = 'bodies[1]'}]"],
+         "cloth.handles[0].attach: there is no bodies[1]; the scene has 1 bodies"),
+        (["check", "tablecloth", "--set", "cloth.handles=[{pin = 'edge:left', attach = 'body[0]'}]"],
+         'expected "bodies[K]" or "colliders[K]"'),
+        (["check", "pickup", "--set", "solver.name='relaxation'", "--set", "cloth.model='springs'"],
+         "the relaxation solver has no time to move handles"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_code_2(capsys, argv, fragment):

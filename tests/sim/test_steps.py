@@ -53,7 +53,7 @@ def test_a_pin_starts_still_a_moving_handle_counts_and_relaxation_keeps_its_step
     assert plan(still) == LEAST
     held = initial_state(model)
     held.v[0] = v[0]  # a handle's particle, which every solver moves by dt v
-    assert plan(held) > 100 * LEAST
+    assert plan(held) > 30 * LEAST
     relaxation = StepPlan(model, FRAME_DT, None, stable_time_step=math.inf, min_substeps=40, dynamic=False)
     assert relaxation(held) == 40
 

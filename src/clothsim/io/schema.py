@@ -4,6 +4,7 @@ Units are written at the end of each description in brackets; error messages quo
 """
 
 import difflib
+import re
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -89,11 +90,17 @@ class HandleSection(Section):
     )
     attach: str | None = Field(
         None,
-        pattern=r"^(bodies|colliders)\[\d+\]$",
         description='Follow an object rigidly from the particles\' offsets to it at t = 0: "bodies[K]" (two-way: the '
         'body feels the cloth\'s pull and weight) or "colliders[K]"; instead of keyframes',
     )
     release: float | None = Field(None, ge=0, description="When the handle lets go [s]; default: never")
+
+    @field_validator("attach")
+    @classmethod
+    def _object(cls, attach: str | None) -> str | None:
+        if attach is not None and not re.fullmatch(r"(bodies|colliders)\[\d+\]", attach):
+            raise ValueError('expected "bodies[K]" or "colliders[K]"')
+        return attach
 
     @model_validator(mode="after")
     def _one_motion(self):
