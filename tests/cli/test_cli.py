@@ -78,6 +78,10 @@ def test_check_validates_without_running(tmp_path, capsys):
          'expected "bodies[K]" or "colliders[K]"'),
         (["check", "pickup", "--set", "solver.name='relaxation'", "--set", "cloth.model='springs'"],
          "the relaxation solver has no time to move handles"),
+        (["check", "--set", "cloth.stitches=[{a = 'edge:left', b = 'index:5'}]"],
+         "cloth.stitches[0]: a selects 32 particles and b 1"),
+        (["check", "--set", "cloth.stitches=[{a = 'edge:left', b = 'edge:top'}]"],
+         "cloth.stitches[0]: particle 992 is on both sides"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_code_2(capsys, argv, fragment):

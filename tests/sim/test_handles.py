@@ -70,7 +70,7 @@ def test_a_released_handle_lets_go_and_the_cloth_falls_freely(solver):
     velocity = [model.mass @ s.v / total for s in states]
     assert abs((velocity[11][2] - velocity[6][2]) / (5 * FRAME_DT) + 9.81) < 0.02 * 9.81
     assert abs((velocity[4][2] - velocity[1][2]) / (3 * FRAME_DT) + 9.81) > 0.2 * 9.81
-    assert np.linalg.norm(states[-1].x[top] - lifted, axis=1).min() > 0.01  # the stretched cloth snaps back: the edge moves
+    assert np.linalg.norm(states[-1].x[top] - lifted, axis=1).min() > 0.01  # the stretched cloth snaps back
 
 
 @pytest.mark.parametrize("solver", DYNAMIC)

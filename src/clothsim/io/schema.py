@@ -114,6 +114,19 @@ class HandleSection(Section):
         return self
 
 
+class StitchSection(Section):
+    a: Annotated[list[str], BeforeValidator(_selectors)] = Field(
+        description="One side: a pin selector or a list of them; its particles in ascending index order"
+    )
+    b: Annotated[list[str], BeforeValidator(_selectors)] = Field(
+        description="The other side, as many particles, joined to a's in ascending index order"
+    )
+    reverse: bool = Field(False, description="Join a's particles to b's in descending index order")
+    sewing_time: NonNegative = Field(
+        0.0, description="The pairs are pulled closed from their rest distance over this time, then held [s]"
+    )
+
+
 class ClothSection(Section):
     shape: Literal["grid", "disc"] = Field(
         "grid", description="Cloth builder: a rectangular particle grid, or a disc with an isotropic triangulation"
@@ -152,6 +165,9 @@ class ClothSection(Section):
     )
     handles: list[HandleSection] = Field(
         [], description="Particles moved by keyframes or by a body or collider, and let go at release"
+    )
+    stitches: list[StitchSection] = Field(
+        [], description="Particle sets joined pair by pair at zero distance (a sheet's edges into a tube)"
     )
     thickness: Positive = Field(
         0.003, description="Thickness: layers of the cloth are kept this far apart, rigid bodies half of it [m]"

@@ -81,6 +81,7 @@ def build_simulation(scene: Scene) -> Simulation:
     except ValueError as error:
         raise SceneError(f"cloth.pin: {error}") from None
     colliders = colliders_from_scene(scene)
+    stitches, sewing = stitches_from_scene(scene, mesh)
     try:
         model = build_model(
             mesh,
@@ -99,6 +100,8 @@ def build_simulation(scene: Scene) -> Simulation:
             thickness=scene.cloth.thickness,
             self_friction=scene.cloth.self_friction,
             bodies=bodies_from_scene(scene),
+            stitches=stitches,
+            sewing_time=sewing,
         )
     except ValueError as error:
         raise SceneError(f"{scene.name}: {error}") from None
@@ -117,6 +120,32 @@ def build_simulation(scene: Scene) -> Simulation:
                           min_substeps=solver.min_substeps, dynamic=solver.dynamic),  # fmt: skip
         frame_count=scene.output.frames,
     )
+
+
+def stitches_from_scene(scene: Scene, mesh: TriangleMesh) -> tuple[np.ndarray, np.ndarray]:
+    """Return the cloth's stitched pairs (S, 2) and their sewing times [s] (S,).
+
+    Raises:
+        SceneError: A selector is bad, the two sides differ in count, or a particle is on both sides.
+    """
+    pairs, sewing = [np.zeros((0, 2), dtype=np.int64)], [np.zeros(0)]
+    for k, section in enumerate(scene.cloth.stitches):
+        where = f"cloth.stitches[{k}]"
+        sides = []
+        for side in ("a", "b"):
+            try:
+                sides.append(select_pinned(getattr(section, side), mesh.grid_resolution, mesh.vertex_count,
+                                           x_rest=mesh.x))  # fmt: skip
+            except ValueError as error:
+                raise SceneError(f"{where}.{side}: {error}") from None
+        a, b = sides[0], sides[1][::-1] if section.reverse else sides[1]
+        if len(a) != len(b) or not len(a):
+            raise SceneError(f"{where}: a selects {len(a)} particles and b {len(b)}; they must match, at least one")
+        if (both := np.intersect1d(a, b)).size:
+            raise SceneError(f"{where}: particle {both[0]} is on both sides")
+        pairs.append(np.stack([a, b], axis=1))
+        sewing.append(np.full(len(a), section.sewing_time))
+    return np.concatenate(pairs), np.concatenate(sewing)
 
 
 def handles_from_scene(scene: Scene, model: Model, pinned: np.ndarray) -> tuple[Handle, ...]:

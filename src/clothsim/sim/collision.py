@@ -11,12 +11,14 @@ from clothsim.sim.model import Model
 from clothsim.sim.moving_mesh_contact import MovingMeshWorkspace, place_moving_meshes, resolve_moving_mesh_contacts
 from clothsim.sim.self_collision import SAFE_FRACTION, SEARCH_CAP, SelfCollisionWorkspace, resolve_self_collisions
 from clothsim.sim.state import State
+from clothsim.sim.stitches import pull_stitches
 
 
 class CollisionPass:
     """Moves the bodies and resolves the contacts between bodies, colliders and cloth, after a solver's step.
 
-    Order within a step: the bodies move freely and are resolved against the colliders and each other
+    Order within a step: the cloth's stitches are pulled to their allowed gaps (``clothsim.sim.stitches``); the
+    bodies move freely and are resolved against the colliders and each other
     (``clothsim.sim.bodies``); the cloth's step is then resolved against the bodies, both ways, and a particle
     a body pressed into a collider put back on the collider's side (the body gives way at the end); then its
     triangles against the colliders' edges (``clothsim.sim.feature_contact``); then its particles against
@@ -54,6 +56,9 @@ class CollisionPass:
     def apply(self, model: Model, state_in: State, state_out: State, dt: float, *, dynamic: bool = True) -> None:
         """Advance the bodies of ``state_in`` by dt [s] into ``state_out`` and resolve every contact there."""
         start = time.perf_counter()
+        if len(model.stitches):
+            pull_stitches(state_out.x, state_out.v, model.inv_mass, model.stitches, model.stitch_gap,
+                          model.stitch_sewing, state_out.t, dt, dynamic)  # fmt: skip
         if model.body_count:
             advance_bodies(state_in.bodies_x, state_in.bodies_q, state_in.bodies_v, state_in.bodies_w,
                            state_out.bodies_x, state_out.bodies_q, state_out.bodies_v, state_out.bodies_w,

@@ -82,6 +82,11 @@ class Model:
         vertex_owner, edge_owner: The triangle through which each vertex and edge takes part in
             self-collision pairs, shapes (particle_count,) and (E,), int32 (``feature_owners``).
         edge_neighbour_offset, edge_neighbour: CSR of the vertices joined to each vertex by a mesh edge.
+        stitches: Particle pairs pulled together and held (``clothsim.sim.stitches``), shape (S, 2), int32.
+        stitch_gap: Their distances at rest [m], shape (S,).
+        stitch_sewing: The time over which each is pulled closed [s], shape (S,).
+        vertex_class: The least particle stitched to each particle, itself included, shape (particle_count,), int32:
+            self-collision takes stitched particles for one vertex.
         mean_edge_length: Mean rest edge length [m].
         self_collision: Whether the cloth is kept from passing through itself (``clothsim.sim.self_collision``).
         thickness: The cloth's thickness [m]: layers are kept this far apart, bodies half of it.
@@ -150,6 +155,10 @@ class Model:
     edge_owner: IndexArray
     edge_neighbour_offset: IndexArray
     edge_neighbour: IndexArray
+    stitches: IndexArray
+    stitch_gap: FloatArray
+    stitch_sewing: FloatArray
+    vertex_class: IndexArray
     mean_edge_length: float
     self_collision: bool
     thickness: float
@@ -213,6 +222,8 @@ def build_model(
     thickness: float = 0.003,
     self_friction: float = 0.3,
     bodies: tuple[BodyBase, ...] = (),
+    stitches: npt.ArrayLike = (),
+    sewing_time: npt.ArrayLike = 0.0,
 ) -> Model:
     """Validate the inputs once and freeze them into a Model.
 
@@ -234,6 +245,8 @@ def build_model(
         thickness: The cloth's thickness [m], > 0.
         self_friction: Coulomb coefficient between layers [-], >= 0.
         bodies: Rigid bodies, coupled both ways with the cloth.
+        stitches: Particle pairs (a, b) joined at zero length, shape (S, 2).
+        sewing_time: Time over which each stitch closes from its rest distance [s], one per stitch or one for all.
 
     Raises:
         ValueError: An input is out of range or not finite.
@@ -260,6 +273,14 @@ def build_model(
         raise ValueError("spring rest lengths must be > 0 [m]: two particles share a rest position")
     if pinned_idx.size and (pinned_idx.min() < 0 or pinned_idx.max() >= count):
         raise ValueError("pinned indices must lie in 0..particle_count-1")
+    stitch_pairs = np.asarray(stitches, dtype=np.int64).reshape(-1, 2)
+    sewing = np.broadcast_to(np.asarray(sewing_time, dtype=np.float64), (len(stitch_pairs),))
+    if stitch_pairs.size and (stitch_pairs.min() < 0 or stitch_pairs.max() >= count):
+        raise ValueError("stitch indices must lie in 0..particle_count-1")
+    if np.any(stitch_pairs[:, 0] == stitch_pairs[:, 1]):
+        raise ValueError("a stitch joins two different particles")
+    if not np.all(np.isfinite(sewing) & (sewing >= 0.0)):
+        raise ValueError("sewing times must be finite and >= 0 [s]")
 
     if not (np.isfinite(thickness) and thickness > 0.0):
         raise ValueError(f"cloth thickness must be finite and > 0 [m], got {thickness}")
@@ -323,6 +344,10 @@ def build_model(
         edge_owner=frozen(edge_owner, np.int32),
         edge_neighbour_offset=frozen(edge_offset, np.int32),
         edge_neighbour=frozen(edge_neighbour, np.int32),
+        stitches=frozen(stitch_pairs, np.int32).reshape(-1, 2),
+        stitch_gap=frozen(np.linalg.norm(mesh.x[stitch_pairs[:, 1]] - mesh.x[stitch_pairs[:, 0]], axis=1), np.float64),
+        stitch_sewing=frozen(sewing, np.float64),
+        vertex_class=frozen(_stitched_classes(stitch_pairs, count), np.int32),
         mean_edge_length=float(edge_length.mean()) if edge_length.size else 0.0,
         self_collision=bool(self_collision),
         thickness=float(thickness),
@@ -409,6 +434,18 @@ def _vertex_element_csr(elements: IndexArray, count: int) -> tuple[IndexArray, I
     offset = np.zeros(count + 1, dtype=np.int64)
     np.cumsum(np.bincount(vertex, minlength=count), out=offset[1:])
     return offset, element
+
+
+def _stitched_classes(pairs: np.ndarray, count: int) -> np.ndarray:
+    """Return the least particle joined to each particle by a chain of stitches (itself when unstitched)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(count, count))
+    _, label = connected_components(graph, directed=False)
+    least = np.full(label.max(initial=0) + 1, count)
+    np.minimum.at(least, label, np.arange(count))
+    return least[label]
 
 
 def _neighbour_csr(pairs: IndexArray, count: int) -> tuple[IndexArray, IndexArray, IndexArray]:

@@ -10,7 +10,8 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
 1. Reach: each particle may move its step (relative to u) plus ``REPULSION_REACH * thickness`` (room for
    the push below), at most ``SAFE_FRACTION * SEARCH_CAP`` mean edge lengths (a speed cap; a run that
    hits it is diagnosed as a runaway).
-2. Broad phase: every vertex-triangle and edge-edge pair that shares no vertex and is closer than
+2. Broad phase: every vertex-triangle and edge-edge pair that shares no vertex (stitched particles count as one
+   vertex: ``clothsim.sim.stitches``) and is closer than
    ``thickness + margin_A + margin_B`` at ``x_in``: the triangles' bounding boxes grown by
    ``thickness / 2 + margin`` are matched in a spatial hash (Teschner et al. 2003, "Optimized spatial
    hashing for collision detection of deformable objects"), then each pair's distance is checked exactly.
@@ -235,9 +236,9 @@ def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
                    work.bucket_offset, work.bucket_entry)  # fmt: skip
     while True:
         largest = _find_pairs(model.triangles, model.triangle_edges, model.edges, model.vertex_owner, model.edge_owner,
-                              x_in, work.lo, work.hi, work.triangle_cell, work.table_size, work.bucket_offset,
-                              work.bucket_entry, work.margin, model.thickness, work.found, work.found_distance,
-                              work.count)  # fmt: skip
+                              model.vertex_class, x_in, work.lo, work.hi, work.triangle_cell, work.table_size,
+                              work.bucket_offset, work.bucket_entry, work.margin, model.thickness, work.found,
+                              work.found_distance, work.count)  # fmt: skip
         if largest <= work.found.shape[1]:
             break
         work.found = np.zeros((model.triangle_count, int(1.5 * largest), 3), dtype=np.int32)
@@ -551,18 +552,19 @@ def _edges_near(x, edges, e, f, reach):
 
 
 @njit(cache=True, inline="always")
-def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo, hi, margin, thickness,
-                   out, out_distance, start, capacity):  # fmt: skip
-    """Count the feature pairs of triangles t and u that share no vertex and are within ``thickness`` plus both
-    features' margins; store them and their distances [m] from row ``start`` of out and out_distance."""
+def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, same, x, lo, hi, margin,
+                   thickness, out, out_distance, start, capacity):  # fmt: skip
+    """Count the feature pairs of triangles t and u that share no vertex (``same``: a stitched particle's class is
+    its vertex) and are within ``thickness`` plus both features' margins; store them and their distances [m] from
+    row ``start`` of out and out_distance."""
     found = 0
     for side in range(2):
         first, second = (t, u) if side == 0 else (u, t)
         # vertices owned by first against triangle second
         for a in range(3):
             v = triangles[first, a]
-            if vertex_owner[v] != first or v == triangles[second, 0] or v == triangles[second, 1] or (
-                    v == triangles[second, 2]):  # fmt: skip
+            if vertex_owner[v] != first or same[v] == same[triangles[second, 0]] or (
+                    same[v] == same[triangles[second, 1]] or same[v] == same[triangles[second, 2]]):  # fmt: skip
                 continue
             if not _point_near_box(x, v, lo, hi, second, _pad(margin, thickness, v)):
                 continue
@@ -585,8 +587,8 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
             f = triangle_edges[u, b]
             if edge_owner[f] != u:
                 continue
-            if (edges[e, 0] == edges[f, 0] or edges[e, 0] == edges[f, 1] or edges[e, 1] == edges[f, 0]
-                    or edges[e, 1] == edges[f, 1]):  # fmt: skip
+            e0, e1, f0, f1 = same[edges[e, 0]], same[edges[e, 1]], same[edges[f, 0]], same[edges[f, 1]]
+            if e0 == f0 or e0 == f1 or e1 == f0 or e1 == f1:
                 continue
             pad = _edge_pad(edges, e, margin, thickness) + _edge_pad(edges, f, margin, thickness)
             if not _edges_near(x, edges, e, f, pad):
@@ -605,8 +607,8 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
 
 
 @njit(cache=True, parallel=True)
-def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo, hi, triangle_cell, table_size,
-                bucket_offset, bucket_entry, margin, thickness, found, found_distance, count):  # fmt: skip
+def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, same, x, lo, hi, triangle_cell,
+                table_size, bucket_offset, bucket_entry, margin, thickness, found, found_distance, count):  # fmt: skip
     """Write the feature pairs of triangle t with the triangles after it whose boxes overlap into ``found[t]``.
 
     A box is no wider than a cell, so overlapping boxes have their centres in neighbouring cells.
@@ -628,8 +630,8 @@ def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, x, l
                         triangle_cell[u, 2] != k):  # fmt: skip
                     continue
                 if _boxes_overlap(lo, hi, t, u):
-                    total += _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, x, lo,
-                                            hi, margin, thickness, found[t], found_distance[t], total,
+                    total += _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, same,
+                                            x, lo, hi, margin, thickness, found[t], found_distance[t], total,
                                             capacity)  # fmt: skip
         count[t] = total
     return count.max() if count.size else 0

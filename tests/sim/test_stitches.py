@@ -1,0 +1,77 @@
+"""Stitches (``clothsim.sim.stitches``): the pull keeps momentum; a strip's edges close on schedule and stay
+closed under every dynamic solver, with self-collision taking the stitched particles for one vertex."""
+
+import math
+
+import numpy as np
+import pytest
+
+from clothsim.sim.simulate import simulate
+from clothsim.sim.state import initial_state
+from clothsim.sim.stitches import pull_stitches
+from clothsim.solvers import SOLVERS, make_solver
+from tests.builders import grid_model
+
+DYNAMIC = sorted(name for name, solver in SOLVERS.items() if solver.dynamic)
+FRAME_DT = 1.0 / 60.0
+SEWING = 0.5  # s
+NX, NY = 16, 5
+
+
+def strip(**args):
+    """A 0.6 m x 0.15 m strip in zero gravity, its left edge stitched to its right (j by j)."""
+    left = np.arange(NY) * NX
+    return grid_model((NX, NY), size=(0.6, 0.15), gravity=(0.0, 0.0, 0.0), stiffness=(2000.0, 500.0, 200.0),
+                      stitches=np.stack([left, left + NX - 1], 1),
+                      sewing_time=SEWING, **args)  # fmt: skip
+
+
+def frames(model, name, count):
+    solver = make_solver(name)
+    substeps = max(8, math.ceil(FRAME_DT / (0.8 * solver.stable_time_step(model))))
+    return list(simulate(model, initial_state(model), solver, frame_dt=FRAME_DT, substeps=substeps,
+                         frame_count=count))  # fmt: skip
+
+
+def test_stitched_particles_are_one_vertex_to_self_collision():
+    model = strip()
+    assert np.array_equal(model.vertex_class[NX - 1 :: NX], np.arange(NY) * NX)
+    assert np.array_equal(model.vertex_class[1 : NX - 1], np.arange(1, NX - 1))
+    assert np.allclose(model.stitch_gap, 0.6)
+
+
+def test_the_pull_keeps_momentum_and_leaves_each_pair_at_its_allowed_gap():
+    rng = np.random.default_rng(3)
+    x, v = rng.normal(size=(40, 3)), rng.normal(size=(40, 3))
+    inv_mass = rng.uniform(0.5, 2.0, 40)
+    inv_mass[7] = 0.0  # pinned: stays, its partner goes all the way
+    pairs = np.array([[2 * k, 2 * k + 1] for k in range(20)], dtype=np.int32)
+    gap = np.linalg.norm(x[pairs[:, 1]] - x[pairs[:, 0]], axis=1)
+    sewing = np.full(20, 2.0)
+    x0, v0, dt, t = x.copy(), v.copy(), 0.01, 1.5
+    assert pull_stitches(x, v, inv_mass, pairs, gap, sewing, t, dt, True) == 20
+    assert np.allclose(np.linalg.norm(x[pairs[:, 1]] - x[pairs[:, 0]], axis=1), gap * (1.0 - t / 2.0))
+    mass = 1.0 / np.maximum(inv_mass, 1e-300)
+    mass[[6, 7]] = 0.0  # the pinned pair pushes on its pin: momentum is kept by the others
+    assert np.abs(mass @ (x - x0)).max() < 1e-12 and np.abs(mass @ (v - v0)).max() < 1e-10
+    assert np.array_equal(x[7], x0[7]) and np.allclose(v - v0, (x - x0) / dt)
+    pull_stitches(x, v, inv_mass, pairs, gap, sewing, 3.0, dt, True)  # after the sewing time: closed
+    assert np.abs(x[pairs[:, 1]] - x[pairs[:, 0]]).max() < 1e-12
+
+
+@pytest.mark.parametrize("solver", DYNAMIC)
+def test_a_strip_sewn_into_a_tube_closes_on_schedule(solver):
+    model = strip()
+    for state in frames(model, solver, 36):
+        gap = np.linalg.norm(state.x[model.stitches[:, 1]] - state.x[model.stitches[:, 0]], axis=1)
+        assert gap.max() <= 0.6 * max(0.0, 1.0 - state.t / SEWING) + 1e-9, f"open at t = {state.t}"
+    assert gap.max() < 1e-9  # closed after the sewing time
+
+
+@pytest.mark.parametrize("solver", DYNAMIC)
+def test_self_collision_lets_a_stitch_close_and_stay_closed(solver):
+    """Self-collision keeps layers 3 mm apart; a closed stitch is one vertex to it, so it stays closed."""
+    model = strip(self_collision=True, thickness=0.003)
+    for state in frames(model, solver, 45)[31:]:  # from 0.02 s after the sewing time
+        gap = np.linalg.norm(state.x[model.stitches[:, 1]] - state.x[model.stitches[:, 0]], axis=1)
+        assert gap.max() < 1e-3, f"open at t = {state.t}"
