@@ -25,6 +25,7 @@ receives, the body loses, so linear momentum balances to round-off. A particle t
 collider (inside its offset, the collider's normal against the body's) is pinched: it does not give way, so the
 body stops on it as on the collider, and Coulomb friction with it can take up to ``mu j_n`` of the body's slip
 (a box on a tablecloth is dragged by it as it would be; a particle's own mass would allow only its momentum).
+The particle goes back to the collider's side, and the body gives way at the step's end (``yield_bodies``).
 """
 
 from dataclasses import dataclass
@@ -39,7 +40,7 @@ from clothsim.geometry import sdf
 from clothsim.geometry.collider_meshes import collider_surface
 from clothsim.geometry.colliders import Vec3, shape_row
 from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
-from clothsim.sim.contacts import clears, sweep
+from clothsim.sim.contacts import clears, project_out, sweep
 
 BODY_STATE_WIDTH = 13
 """Floats per body of ``Model.body_initial``: x [m], q (w, x, y, z), v [m/s], w [rad/s]."""
@@ -498,6 +499,9 @@ def couple_cloth(x_in, x_out, v_out, inv_mass, thickness, body_x, body_v, body_w
             pinched = _pinched(px, py, pz, nx, ny, nz, collider_kind, collider_params, data, collider_pose,
                                collider_thickness)  # fmt: skip
             wq = 0.0 if pinched else wp
+            if pinched:  # back to the collider's side; the body gives way at the step's end (yield_bodies)
+                x_out[p, 0], x_out[p, 1], x_out[p, 2] = project_out(px, py, pz, collider_kind, collider_params, data,
+                                                                    collider_pose, collider_thickness)  # fmt: skip
             k = wq + inv_body + _effective_inverse_mass(inverse[b], rx, ry, rz, nx, ny, nz)
             j = -normal_speed / k
             tx, ty, tz = ux - normal_speed * nx, uy - normal_speed * ny, uz - normal_speed * nz

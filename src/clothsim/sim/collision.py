@@ -5,7 +5,6 @@ import time
 
 from clothsim.geometry.sdf import KIND_DEFORMING
 from clothsim.sim.bodies import advance_bodies, body_poses, collide_bodies, couple_cloth, yield_bodies
-from clothsim.sim.contacts import project_particles
 from clothsim.sim.feature_contact import FeatureContactWorkspace, resolve_feature_contacts
 from clothsim.sim.model import Model
 from clothsim.sim.moving_mesh_contact import MovingMeshWorkspace, place_moving_meshes, resolve_moving_mesh_contacts
@@ -19,8 +18,8 @@ class CollisionPass:
 
     Order within a step: the cloth's stitches are pulled to their allowed gaps (``clothsim.sim.stitches``); the
     bodies move freely and are resolved against the colliders and each other
-    (``clothsim.sim.bodies``); the cloth's step is then resolved against the bodies, both ways, and a particle
-    a body pressed into a collider put back on the collider's side (the body gives way at the end); then its
+    (``clothsim.sim.bodies``); the cloth's step is then resolved against the bodies, both ways (a particle a body
+    pressed into a collider goes back to the collider's side, and the body gives way at the end); then its
     triangles against the colliders' edges (``clothsim.sim.feature_contact``); then its particles against
     deforming meshes' moving triangles (``clothsim.sim.moving_mesh_contact``, again after self-collision: a
     body wins over the cloth's own layers); then the cloth against itself
@@ -75,9 +74,6 @@ class CollisionPass:
                 model.body_params, model.collider_data, model.body_mass, model.body_inertia, model.body_friction, dt,
                 model.collider_kind, model.collider_params, state_out.collider_pose, model.collider_thickness,
             )  # fmt: skip
-            if self.cloth_body_contacts and len(model.colliders):  # a body pressed the cloth into a collider
-                project_particles(state_out.x, model.inv_mass, model.collider_kind, model.collider_params,
-                                  model.collider_data, state_out.collider_pose, model.collider_thickness)  # fmt: skip
         if self._model is not model:
             self._model, self._self_work, self._feature_work, self._moving_work = model, None, None, None
         if len(model.collider_features):

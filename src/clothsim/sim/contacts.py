@@ -56,14 +56,6 @@ def project_out(px, py, pz, kind, params, data, pose, thickness):
     return px, py, pz
 
 
-@njit(cache=True, parallel=True)
-def project_particles(x, inv_mass, kind, params, data, pose, thickness):
-    """Move every free particle [m] to ``phi >= thickness`` of every collider (``project_out``), in place."""
-    for p in prange(x.shape[0]):
-        if inv_mass[p] > 0.0:
-            x[p, 0], x[p, 1], x[p, 2] = project_out(x[p, 0], x[p, 1], x[p, 2], kind, params, data, pose, thickness)
-
-
 @njit(cache=True, inline="always")
 def clears(kind, params, data, thickness, bx, by, bz, step_squared):
     """Return whether a step of squared length ``step_squared`` [m^2] ending at local b cannot reach the offset
