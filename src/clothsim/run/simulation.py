@@ -154,6 +154,8 @@ def handles_from_scene(scene: Scene, model: Model, pinned: np.ndarray) -> tuple[
     Raises:
         SceneError: A selector picks nothing or a particle already pinned or held, or an attach names no object.
     """
+    if not scene.cloth.handles:
+        return ()
     start = initial_state(model)
     holder = dict.fromkeys(pinned.tolist(), "cloth.pin")
     handles = []
