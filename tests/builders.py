@@ -1,11 +1,17 @@
 """Small models the tests share: chains of masses and grids, built through the public builders."""
 
+import math
+
 import numpy as np
 
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
 from clothsim.geometry.stencil import SpringClass, Springs, grid_springs
 from clothsim.sim.model import Model, build_model
+from clothsim.sim.simulate import simulate
+from clothsim.sim.state import State, initial_state
+from clothsim.sim.steps import STABILITY_MARGIN
+from clothsim.solvers import make_solver
 
 
 def chain_model(
@@ -51,3 +57,11 @@ def grid_model(
         mass=density * lumped_vertex_area(mesh.x, mesh.triangles),
         **model_args,
     )
+
+
+def stable_frames(model: Model, solver_name: str, count: int, frame_dt: float, least: int = 8) -> list[State]:
+    """``count`` frames from rest of at least ``least`` steps each, within the solver's stability limit."""
+    solver = make_solver(solver_name)
+    substeps = max(least, math.ceil(frame_dt / (STABILITY_MARGIN * solver.stable_time_step(model))))
+    return list(simulate(model, initial_state(model), solver, frame_dt=frame_dt, substeps=substeps,
+                         frame_count=count))  # fmt: skip

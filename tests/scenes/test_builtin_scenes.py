@@ -5,12 +5,10 @@ frame unless stated)."""
 import numpy as np
 import pytest
 
-from clothsim.io.scene import builtin_scenes, load_scene
-from clothsim.run import build_simulation
-from clothsim.sim.feature_contact import count_feature_crossings
-from clothsim.sim.simulate import simulate
+from clothsim.io.scene import builtin_scenes
 from clothsim.sim.textile import measure_drape
 from clothsim.solvers import SOLVERS
+from tests.scenes.frames import run_checked
 
 DYNAMIC = sorted(name for name, solver in SOLVERS.items() if solver.dynamic)
 THICKNESS = 0.002  # m, the scenes' contact offset
@@ -37,16 +35,7 @@ def run(scene_name, solver):
         overrides = [f"solver.name={solver}", *OVERRIDES.get(solver, [])]
     if scene_name in SPRING_SCENES:
         overrides.append('cloth.model="springs"')
-    sim = build_simulation(load_scene(scene_name, overrides))
-    frames = list(simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
-                           frame_count=sim.frame_count))  # fmt: skip
-    for frame in frames:
-        assert np.isfinite(frame.x).all()
-        for collider in sim.model.colliders:
-            phi, _ = collider.signed_distance(frame.x, t=frame.t)
-            assert phi.min() >= collider.thickness - 1e-6, f"{scene_name}: inside a collider at t = {frame.t}"
-        crossings = count_feature_crossings(sim.model, frame.x, frame.collider_pose)
-        assert crossings == 0, f"{scene_name}: {crossings} collider edges cross the cloth at t = {frame.t}"
+    sim, frames = run_checked(scene_name, overrides)
     return sim.model, frames
 
 

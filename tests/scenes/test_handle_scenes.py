@@ -7,23 +7,12 @@ into it) and no collider edge crosses the cloth."""
 import numpy as np
 
 from clothsim.io.scene import load_scene
-from clothsim.run import build_simulation
-from clothsim.sim.feature_contact import count_feature_crossings
-from clothsim.sim.simulate import simulate
+from tests.scenes.frames import run_checked
 
 
 def run(name, overrides):
     scene = load_scene(name, overrides)
-    sim = build_simulation(scene)
-    frames = list(simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
-                           frame_count=sim.frame_count))  # fmt: skip
-    for frame in frames:
-        assert np.isfinite(frame.x).all()
-        for collider in sim.model.colliders:
-            phi, _ = collider.signed_distance(frame.x, t=frame.t)
-            depth = collider.thickness - phi.min()
-            assert depth <= sim.model.thickness, f"{name}: {depth} m inside a collider at t = {frame.t}"
-        assert count_feature_crossings(sim.model, frame.x, frame.collider_pose) == 0
+    sim, frames = run_checked(name, overrides, depth=scene.cloth.thickness)
     return scene, sim.model, frames
 
 

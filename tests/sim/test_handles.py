@@ -1,7 +1,6 @@
 """Handles (``clothsim.sim.handles``, ``clothsim.sim.handle_driver``): held particles follow keyframes, colliders and
 bodies exactly, a body feels the cloth it holds, and a released handle lets go, under every dynamic solver."""
 
-import math
 
 import numpy as np
 import pytest
@@ -11,10 +10,9 @@ from clothsim.geometry.colliders import ColliderSphere, Motion
 from clothsim.sim.bodies import BodySphere
 from clothsim.sim.handle_driver import held
 from clothsim.sim.handles import TARGET_BODY, TARGET_COLLIDER, attached_handle, keyframed_handle
-from clothsim.sim.simulate import simulate
 from clothsim.sim.state import initial_state
-from clothsim.solvers import SOLVERS, make_solver
-from tests.builders import grid_model
+from clothsim.solvers import SOLVERS
+from tests.builders import grid_model, stable_frames
 
 DYNAMIC = sorted(name for name, solver in SOLVERS.items() if solver.dynamic)
 FRAME_DT = 1.0 / 60.0
@@ -23,11 +21,7 @@ KEYS = [(0.05, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0)), (0.2, (0.1, -0.05, 0.3), (0.0,
 
 
 def frames(model, name, count, substeps=8):
-    """``count`` frames of at least ``substeps`` steps, within the solver's stability limit."""
-    solver = make_solver(name)
-    substeps = max(substeps, math.ceil(FRAME_DT / (0.8 * solver.stable_time_step(model))))
-    return list(simulate(model, initial_state(model), solver, frame_dt=FRAME_DT, substeps=substeps,
-                         frame_count=count))  # fmt: skip
+    return stable_frames(model, name, count, FRAME_DT, substeps)
 
 
 def expected_keyframed(x0, t):

@@ -1,16 +1,13 @@
 """Stitches (``clothsim.sim.stitches``): the pull keeps momentum; a strip's edges close on schedule and stay
 closed under every dynamic solver, with self-collision taking the stitched particles for one vertex."""
 
-import math
 
 import numpy as np
 import pytest
 
-from clothsim.sim.simulate import simulate
-from clothsim.sim.state import initial_state
 from clothsim.sim.stitches import pull_stitches
-from clothsim.solvers import SOLVERS, make_solver
-from tests.builders import grid_model
+from clothsim.solvers import SOLVERS
+from tests.builders import grid_model, stable_frames
 
 DYNAMIC = sorted(name for name, solver in SOLVERS.items() if solver.dynamic)
 FRAME_DT = 1.0 / 60.0
@@ -27,10 +24,7 @@ def strip(**args):
 
 
 def frames(model, name, count):
-    solver = make_solver(name)
-    substeps = max(8, math.ceil(FRAME_DT / (0.8 * solver.stable_time_step(model))))
-    return list(simulate(model, initial_state(model), solver, frame_dt=FRAME_DT, substeps=substeps,
-                         frame_count=count))  # fmt: skip
+    return stable_frames(model, name, count, FRAME_DT)
 
 
 def test_stitched_particles_are_one_vertex_to_self_collision():

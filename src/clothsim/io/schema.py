@@ -70,6 +70,12 @@ class Section(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, strict=True)
 
 
+def _increasing(keyframes) -> None:
+    times = [key.t for key in keyframes]
+    if any(b <= a for a, b in zip(times, times[1:])):
+        raise ValueError("keyframes: times must increase")
+
+
 class HandleKeyframeSection(Section):
     t: float = Field(ge=0, description="Time of this pose [s]")
     offset: Vec3 = Field((0.0, 0.0, 0.0), description="Move of the held particles' rest centroid [m]")
@@ -104,9 +110,7 @@ class HandleSection(Section):
 
     @model_validator(mode="after")
     def _one_motion(self):
-        times = [key.t for key in self.keyframes]
-        if any(b <= a for a, b in zip(times, times[1:])):
-            raise ValueError("keyframes: times must increase")
+        _increasing(self.keyframes)
         if self.keyframes and self.attach is not None:
             raise ValueError("give keyframes or attach, not both")
         if not self.pin:
@@ -288,9 +292,7 @@ class ColliderBase(Section):
 
     @model_validator(mode="after")
     def _one_motion(self):
-        times = [key.t for key in self.keyframes]
-        if any(b <= a for a, b in zip(times, times[1:])):
-            raise ValueError("keyframes: times must increase")
+        _increasing(self.keyframes)
         if self.keyframes and (any(self.velocity) or any(self.angular_velocity)):
             raise ValueError("give keyframes or velocity/angular_velocity, not both")
         return self

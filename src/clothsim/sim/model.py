@@ -4,6 +4,8 @@ from dataclasses import dataclass
 
 import numpy as np
 import numpy.typing as npt
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
 
 from clothsim.core.types import FloatArray, IndexArray, Vec3Array, frozen
 from clothsim.geometry.colliders import ColliderBase, pack_colliders
@@ -438,9 +440,6 @@ def _vertex_element_csr(elements: IndexArray, count: int) -> tuple[IndexArray, I
 
 def _stitched_classes(pairs: np.ndarray, count: int) -> np.ndarray:
     """Return the least particle joined to each particle by a chain of stitches (itself when unstitched)."""
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
     graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(count, count))
     _, label = connected_components(graph, directed=False)
     least = np.full(label.max(initial=0) + 1, count)
