@@ -11,25 +11,32 @@ _RANGE = re.compile(r"^(\d+)(?:-(\d+))?$")
 
 SELECTOR_HELP = (
     '"edge:left|right|bottom|top", "corner:left-bottom|right-bottom|left-top|right-top", "i:A-B", "j:A-B", '
-    '"index:K" or "within:R"'
+    '"index:K", "within:R" or "outline:PANEL:K"'
 )
 
 
 def select_pinned(
-    selectors: list[str], resolution: tuple[int, int] | None, count: int, *, x_rest: np.ndarray | None = None
+    selectors: list[str],
+    resolution: tuple[int, int] | None,
+    count: int,
+    *,
+    x_rest: np.ndarray | None = None,
+    outline_edges: dict[str, list[np.ndarray]] | None = None,
 ) -> IndexArray:
     """Return the sorted, unique particle indices the selectors name.
 
     On a grid, ``left``/``right`` are i = 0 / nx-1 and ``bottom``/``top`` are j = 0 / ny-1.
     ``i:A-B`` and ``j:A-B`` select inclusive column or row ranges (``i:A`` one column).
     ``within:R`` selects every particle within R [m] of the cloth's rest centroid (the clamp of a
-    drape tester), on any cloth.
+    drape tester), on any cloth. ``outline:PANEL:K`` selects the vertices on edge K of a garment panel's outline.
 
     Args:
         selectors: Pin selector strings, e.g. ``["edge:top", "index:5"]``.
         resolution: ``(nx, ny)`` of a grid, or None for a mesh (``index:K`` and ``within:R`` apply).
         count: Number of particles.
         x_rest: Rest positions [m], shape (count, 3); needed by ``within:R``.
+        outline_edges: A garment's vertices on each panel's outline edges, by panel name
+            (``clothsim.geometry.panels.Garment.outline_edges``); needed by ``outline:PANEL:K``.
 
     Raises:
         ValueError: A selector is malformed or out of range; the message names it.
@@ -51,6 +58,9 @@ def select_pinned(
                 raise ValueError(f"pin selector {selector!r}: within needs a radius > 0 [m]")
             distance = np.linalg.norm(x_rest - x_rest.mean(axis=0), axis=1)
             chosen.append(np.flatnonzero(distance <= radius * (1.0 + 1e-9)))  # a ring at exactly R is in
+            continue
+        if kind == "outline":
+            chosen.append(_outline_edge(selector, value, outline_edges))
             continue
         if kind not in ("edge", "corner", "i", "j"):
             raise ValueError(f"pin selector {selector!r}: expected {SELECTOR_HELP}")
@@ -85,3 +95,15 @@ def select_pinned(
     if not chosen:
         return np.zeros(0, dtype=np.int32)
     return np.unique(np.concatenate(chosen)).astype(np.int32)
+
+
+def _outline_edge(selector: str, value: str, outline_edges: dict[str, list[np.ndarray]] | None) -> np.ndarray:
+    if outline_edges is None:
+        raise ValueError(f"pin selector {selector!r} needs a garment cloth (cloth.shape = \"panels\")")
+    name, _, edge = value.rpartition(":")
+    if name not in outline_edges:
+        raise ValueError(f"pin selector {selector!r}: no panel named {name!r} (panels: {', '.join(outline_edges)})")
+    edges = outline_edges[name]
+    if not edge.isdigit() or int(edge) >= len(edges):
+        raise ValueError(f"pin selector {selector!r}: {name} has outline edges 0..{len(edges) - 1}")
+    return np.asarray(edges[int(edge)])

@@ -35,7 +35,7 @@ def _write(alembic, imath, temporary: Path, animation: Animation) -> None:
     index = archive.addTimeSampling(alembic.AbcCoreAbstract.TimeSampling(1.0 / animation.fps, 0.0))
     top = archive.getTop()
 
-    def write_mesh(name, frames_of_points, triangles, uv=None):
+    def write_mesh(name, frames_of_points, triangles, uv=None, uv_scope=AbcGeom.GeometryScope.kVertexScope):
         mesh = AbcGeom.OPolyMesh(top, name, index)
         schema = mesh.getSchema()
         clockwise = triangles[:, [0, 2, 1]].astype(np.int32).ravel()
@@ -55,10 +55,16 @@ def _write(alembic, imath, temporary: Path, animation: Animation) -> None:
                 coordinates = imath.V2fArray(len(uv))
                 for k, (u, v) in enumerate(uv.tolist()):
                     coordinates[k] = imath.V2f(u, v)
-                sample.setUVs(AbcGeom.OV2fGeomParamSample(coordinates, AbcGeom.GeometryScope.kVertexScope))
+                sample.setUVs(AbcGeom.OV2fGeomParamSample(coordinates, uv_scope))
             schema.set(sample)
 
-    write_mesh("cloth", trajectory.x, trajectory.triangles, trajectory.uv)
+    weld = trajectory.welded  # stitched particles as one point; their uvs then per face corner, clockwise too
+    if weld.trivial:
+        write_mesh("cloth", trajectory.x, trajectory.triangles, trajectory.uv)
+    else:
+        corner_uv = trajectory.uv[trajectory.triangles[:, [0, 2, 1]]].reshape(-1, 2)
+        write_mesh("cloth", (weld.points(x) for x in trajectory.x), weld.faces, corner_uv,
+                   AbcGeom.GeometryScope.kFacevaryingScope)  # fmt: skip
     for shape, static in zip(animation.colliders, animation.is_static):
         frames = range(1 if static else trajectory.frame_count + 1)
         write_mesh(shape.name, [animation.collider_world(shape, frame) for frame in frames], shape.triangles)

@@ -63,8 +63,11 @@ def write_glb(out_dir: str | Path, animation: Animation) -> list[Path]:
     channels, samplers = [], []
 
     # the cloth: frame 0 as the base, every later frame a morph target
-    x = trajectory.x.astype(np.float64) @ AXES_Y_UP.T
-    normals = np.array([vertex_normals(frame, trajectory.triangles) for frame in x])
+    # glTF gives each vertex one uv, so a welded point stays one vertex per particle: at one place, one normal
+    weld = trajectory.welded
+    points = np.array([weld.points(frame) @ AXES_Y_UP.T for frame in trajectory.x])
+    x = points[:, weld.point_of]
+    normals = np.array([vertex_normals(frame, weld.faces)[weld.point_of] for frame in points])
     indices = binary.add(trajectory.triangles.astype(np.uint32).ravel(), "SCALAR", target=ELEMENT_ARRAY_BUFFER)
     base = {
         "POSITION": binary.add(x[0].astype(np.float32), "VEC3", target=ARRAY_BUFFER, bounds=True),

@@ -131,9 +131,50 @@ class StitchSection(Section):
     )
 
 
+def _panel_edge(value):
+    """A seam's side: ``"name:k"``, edge k of the named panel (from its corner k to corner k + 1)."""
+    if not isinstance(value, str) or not re.fullmatch(r"[^:\s]+:\d+", value):
+        raise ValueError('expected "panel:K", a panel\'s name and one of its outline edges, e.g. "front:2"')
+    return value
+
+
+class WrapSection(Section):
+    radius: Positive = Field(description="Radius of the cylinder the panel is bent around [m]")
+    axis: Literal["x", "y"] = Field("y", description="The pattern axis the cylinder runs along")
+
+
+class PanelSection(Section):
+    name: str = Field(description='Unique name; seams and pins name its outline edges as "name:K"')
+    outline: list[Annotated[tuple[float, float], BeforeValidator(_as_tuple)]] = Field(
+        description="Corners in pattern space, counter-clockwise seen from the garment's outside; edge K runs from "
+        "corner K to K + 1, the last back to the first [m]"
+    )
+    center: Vec3 = Field((0.0, 0.0, 1.0), description="Where the outline's area centroid goes [m]")
+    rotation: Vec3 = Field(
+        (0.0, 0.0, 0.0),
+        description="Rotation about x, then y, then z, about the centroid; the panel's outside faces +z before it "
+        "[deg]",
+    )
+    grain: float = Field(0.0, description="Warp direction in the pattern, from its x axis towards y [deg]")
+    wrap: WrapSection | None = Field(
+        None, description="Bend the panel around a cylinder before the rotation, its sides curling back (-z)"
+    )
+
+
+class SeamSection(Section):
+    a: Annotated[str, BeforeValidator(_panel_edge)] = Field(description='One edge: "panel:K"')
+    b: Annotated[str, BeforeValidator(_panel_edge)] = Field(description='The edge sewn to it, of equal length')
+    reverse: bool = Field(False, description="Join a's start (corner K) to b's end instead of b's start")
+    sewing_time: NonNegative = Field(
+        0.5, description="The seam is pulled closed from its rest distance over this time, then held [s]"
+    )
+
+
 class ClothSection(Section):
-    shape: Literal["grid", "disc"] = Field(
-        "grid", description="Cloth builder: a rectangular particle grid, or a disc with an isotropic triangulation"
+    shape: Literal["grid", "disc", "panels"] = Field(
+        "grid",
+        description="Cloth builder: a rectangular particle grid, a disc with an isotropic triangulation, or a "
+        "garment sewn from flat panels",
     )
     mesh: str | None = Field(
         None,
@@ -148,6 +189,9 @@ class ClothSection(Section):
         (1.0, 1.0), description="grid only: side lengths along x and y [m]"
     )
     radius: Positive = Field(0.15, description="disc only: radius [m]")
+    panels: list[PanelSection] = Field([], description="panels only: the garment's flat pieces")
+    seams: list[SeamSection] = Field([], description="panels only: panel edges sewn together, then welded in exports")
+    edge_length: Positive = Field(0.02, description="panels only: the triangles' edge length [m]")
     scale: Positive = Field(1.0, description="mesh only: scale of the file's vertices to metres [-]")
     center: Vec3 | None = Field(
         None,
@@ -165,7 +209,8 @@ class ClothSection(Section):
         24, description=f"Spring stencil of a grid, one of {NEIGHBOURHOODS} (springs model)"
     )
     pin: list[str] = Field(
-        [], description='Pinned particles: "edge:left", "corner:left-top", "i:A-B", "j:A-B" (grids), "index:K"'
+        [], description='Pinned particles: "edge:left", "corner:left-top", "i:A-B", "j:A-B" (grids), "index:K", '
+        '"within:R", "outline:PANEL:K" (garments)'
     )
     handles: list[HandleSection] = Field(
         [], description="Particles moved by keyframes or by a body or collider, and let go at release"
@@ -178,6 +223,14 @@ class ClothSection(Section):
     )
     self_collision: bool = Field(True, description="Keep the cloth from passing through itself")
     self_friction: NonNegative = Field(0.3, description="Coulomb friction between layers of the cloth [-]")
+
+    @model_validator(mode="after")
+    def _panels_need_shape(self):
+        if self.shape == "panels" and not self.panels:
+            raise ValueError('shape = "panels" needs [[cloth.panels]]')
+        if (self.panels or self.seams) and self.shape != "panels":
+            raise ValueError('panels and seams need shape = "panels"')
+        return self
 
     @field_validator("mesh")
     @classmethod

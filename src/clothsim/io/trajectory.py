@@ -11,6 +11,7 @@ from clothsim.sim.recording import Trajectory
 
 def write_trajectory(path: str | Path, trajectory: Trajectory) -> Path:
     """Write ``trajectory`` to ``path`` (npz) atomically and return the path."""
+    stitched = {} if trajectory.vertex_class is None else {"vertex_class": trajectory.vertex_class.astype(np.int32)}
     write_npz(
         path,
         x=trajectory.x.astype(np.float32),
@@ -23,6 +24,7 @@ def write_trajectory(path: str | Path, trajectory: Trajectory) -> Path:
         colliders_q=trajectory.colliders_q.astype(np.float64),
         bodies_x=trajectory.bodies_x.astype(np.float64),
         bodies_q=trajectory.bodies_q.astype(np.float64),
+        **stitched,
     )
     return Path(path)
 
@@ -51,5 +53,5 @@ def read_trajectory(path: str | Path) -> Trajectory:
         return Trajectory(
             x=data["x"], t=data["t"], triangles=data["triangles"], x_rest=data["x_rest"],
             uv=data["uv"], scene=str(data["scene"]), colliders_x=data["colliders_x"], colliders_q=data["colliders_q"],
-            bodies_x=bodies_x, bodies_q=bodies_q,
+            bodies_x=bodies_x, bodies_q=bodies_q, vertex_class=data["vertex_class"] if "vertex_class" in data else None,
         )  # fmt: skip

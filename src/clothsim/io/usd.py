@@ -33,23 +33,26 @@ def write_usd(out_dir: str | Path, animation: Animation, *, suffix: str = ".usdc
     world = UsdGeom.Xform.Define(stage, "/World")
     stage.SetDefaultPrim(world.GetPrim())
 
-    # the cloth
+    # the cloth, stitched particles welded into one point each (their uvs then face-varying)
+    weld = trajectory.welded
     cloth = UsdGeom.Mesh.Define(stage, "/World/Cloth")
     cloth.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)
     cloth.CreateOrientationAttr(UsdGeom.Tokens.rightHanded)
     cloth.CreateDoubleSidedAttr(True)
-    cloth.CreateFaceVertexCountsAttr(Vt.IntArray([3] * len(trajectory.triangles)))
-    cloth.CreateFaceVertexIndicesAttr(Vt.IntArray(trajectory.triangles.astype(int).ravel().tolist()))
-    st = UsdGeom.PrimvarsAPI(cloth).CreatePrimvar("st", Sdf.ValueTypeNames.TexCoord2fArray, UsdGeom.Tokens.vertex)
-    st.Set(Vt.Vec2fArray.FromNumpy(trajectory.uv.astype(np.float32)))
+    cloth.CreateFaceVertexCountsAttr(Vt.IntArray([3] * len(weld.faces)))
+    cloth.CreateFaceVertexIndicesAttr(Vt.IntArray(weld.faces.astype(int).ravel().tolist()))
+    uv_scope = UsdGeom.Tokens.vertex if weld.trivial else UsdGeom.Tokens.faceVarying
+    uv = trajectory.uv if weld.trivial else trajectory.uv[trajectory.triangles].reshape(-1, 2)
+    st = UsdGeom.PrimvarsAPI(cloth).CreatePrimvar("st", Sdf.ValueTypeNames.TexCoord2fArray, uv_scope)
+    st.Set(Vt.Vec2fArray.FromNumpy(uv.astype(np.float32)))
     points, normals = cloth.CreatePointsAttr(), cloth.CreateNormalsAttr()
     cloth.SetNormalsInterpolation(UsdGeom.Tokens.vertex)
     extent = cloth.CreateExtentAttr()
     for frame, x in enumerate(trajectory.x):
-        points.Set(Vt.Vec3fArray.FromNumpy(x.astype(np.float32)), frame)
-        normal = vertex_normals(x.astype(np.float64), trajectory.triangles).astype(np.float32)
-        normals.Set(Vt.Vec3fArray.FromNumpy(normal), frame)
-        extent.Set(Vt.Vec3fArray([Gf.Vec3f(*x.min(axis=0).tolist()), Gf.Vec3f(*x.max(axis=0).tolist())]), frame)
+        p = weld.points(x)
+        points.Set(Vt.Vec3fArray.FromNumpy(p.astype(np.float32)), frame)
+        normals.Set(Vt.Vec3fArray.FromNumpy(vertex_normals(p, weld.faces).astype(np.float32)), frame)
+        extent.Set(Vt.Vec3fArray([Gf.Vec3f(*p.min(axis=0).tolist()), Gf.Vec3f(*p.max(axis=0).tolist())]), frame)
 
     # the colliders
     UsdGeom.Scope.Define(stage, "/World/Colliders")

@@ -52,6 +52,7 @@ class Recording:
             x=self.x[:k], t=self.t[:k], triangles=self.model.triangles, x_rest=self.model.x_rest, uv=self.model.uv,
             scene=self.scene_text, colliders_x=self.colliders_x[:k], colliders_q=self.colliders_q[:k],
             bodies_x=self.bodies_x[:k], bodies_q=self.bodies_q[:k],
+            vertex_class=self.model.vertex_class if self.model.stitches.size else None,
         )  # fmt: skip
 
     def save(self, out: Path) -> Trajectory:

@@ -24,13 +24,14 @@ from clothsim.geometry.disc import build_disc
 from clothsim.geometry.distance_field import build_distance_field, is_closed
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
+from clothsim.geometry.panels import Panel, Seam, build_garment
 from clothsim.geometry.pins import select_pinned
 from clothsim.geometry.stencil import NO_SPRINGS, SpringClass, Springs, grid_springs
 from clothsim.io.collider_animation import read_collider_animation
 from clothsim.io.fabrics import preset
 from clothsim.io.mesh import read_cloth_mesh, read_mesh, read_mesh_in_file_order
 from clothsim.io.schema import ColliderBase as ColliderSectionBase
-from clothsim.io.schema import DragSection, MeshSection, Scene, WindSection
+from clothsim.io.schema import ClothSection, DragSection, MeshSection, Scene, WindSection
 from clothsim.sim.bodies import BODIES, BodyBase, body_volume
 from clothsim.sim.forces import Force, ForceDrag, ForceWind, Gust
 from clothsim.sim.handle_driver import held
@@ -54,6 +55,33 @@ class Simulation:
     frame_count: int
 
 
+@dataclass(frozen=True)
+class Cloth:
+    """The cloth's mesh as its builder made it, with what the rest of the scene refers to.
+
+    Attributes:
+        mesh: Rest positions [m] (where the run starts), triangles and uv.
+        corner_uv: A mesh file's texture coordinates per triangle corner, shape (T, 3, 2); their u gives the warp.
+        flat: A garment's panels laid flat [m], shape (N, 3): the rest shape of its elastic terms.
+        seams: A garment's seam vertex pairs, shape (S, 2), and each pair's sewing time [s], shape (S,).
+        outline_edges: A garment's vertices on each panel's outline edges, by panel name (``outline:PANEL:K``).
+    """
+
+    mesh: TriangleMesh
+    corner_uv: np.ndarray | None = None
+    flat: np.ndarray | None = None
+    seams: tuple[np.ndarray, np.ndarray] = (np.zeros((0, 2), dtype=np.int64), np.zeros(0))
+    outline_edges: dict[str, list[np.ndarray]] | None = None
+
+    def select(self, selectors: list[str]) -> np.ndarray:
+        """The particles that pin selectors name (``clothsim.geometry.pins.select_pinned``).
+
+        Raises:
+            ValueError: A selector is malformed or out of range.
+        """
+        mesh = self.mesh
+        return select_pinned(selectors, mesh.grid_resolution, mesh.vertex_count, x_rest=mesh.x,
+                             outline_edges=self.outline_edges)  # fmt: skip
 
 
 def build_simulation(scene: Scene) -> Simulation:
@@ -62,7 +90,8 @@ def build_simulation(scene: Scene) -> Simulation:
     Raises:
         SceneError: The scene is valid key by key but inconsistent (e.g. a pin selector out of range).
     """
-    mesh, corner_uv = cloth_from_scene(scene)
+    cloth = cloth_from_scene(scene)
+    mesh = cloth.mesh
     material = material_from_scene(scene)
     solver = make_solver(scene.solver.name, **_solver_parameters(scene))
     # springs need a grid's stencil: any other cloth is continuum unless the scene says otherwise
@@ -77,17 +106,18 @@ def build_simulation(scene: Scene) -> Simulation:
         raise SceneError(f"bodies: the {solver.name} solver has no dynamics to move rigid bodies; use another solver")
     springs, stiffness = _spring_network(scene, mesh, material) if not continuum else (NO_SPRINGS, 0.0)
     try:
-        pinned = select_pinned(scene.cloth.pin, mesh.grid_resolution, mesh.vertex_count, x_rest=mesh.x)
+        pinned = cloth.select(scene.cloth.pin)
     except ValueError as error:
         raise SceneError(f"cloth.pin: {error}") from None
     colliders = colliders_from_scene(scene)
-    stitches, sewing = stitches_from_scene(scene, mesh)
+    stitches, sewing = stitches_from_scene(scene, cloth)
+    rest = mesh.x if cloth.flat is None else cloth.flat
     try:
         model = build_model(
             mesh,
             springs,
             stiffness=stiffness,
-            mass=material.density * lumped_vertex_area(mesh.x, mesh.triangles),
+            mass=material.density * lumped_vertex_area(rest, mesh.triangles),
             pinned=pinned,
             gravity=scene.gravity,
             damping=material.damping,
@@ -95,7 +125,8 @@ def build_simulation(scene: Scene) -> Simulation:
             forces=forces_from_scene(scene),
             material=material,
             continuum=continuum,
-            corner_uv=corner_uv,
+            corner_uv=cloth.corner_uv,
+            flat=cloth.flat,
             self_collision=scene.cloth.self_collision,
             thickness=scene.cloth.thickness,
             self_friction=scene.cloth.self_friction,
@@ -107,7 +138,7 @@ def build_simulation(scene: Scene) -> Simulation:
         raise SceneError(f"{scene.name}: {error}") from None
     if scene.cloth.handles and not solver.dynamic:
         raise SceneError(f"cloth.handles: the {solver.name} solver has no time to move handles; use another solver")
-    model = held(model, handles_from_scene(scene, model, pinned))
+    model = held(model, handles_from_scene(scene, model, cloth, pinned))
     frame_dt = 1.0 / scene.output.fps
     substeps = None if scene.solver.substeps == "auto" else scene.solver.substeps
     stable = solver.stable_time_step(model) if substeps is None and solver.dynamic else math.inf
@@ -122,20 +153,19 @@ def build_simulation(scene: Scene) -> Simulation:
     )
 
 
-def stitches_from_scene(scene: Scene, mesh: TriangleMesh) -> tuple[np.ndarray, np.ndarray]:
-    """Return the cloth's stitched pairs (S, 2) and their sewing times [s] (S,).
+def stitches_from_scene(scene: Scene, cloth: Cloth) -> tuple[np.ndarray, np.ndarray]:
+    """Return the cloth's stitched pairs (S, 2), a garment's seams first, and their sewing times [s] (S,).
 
     Raises:
         SceneError: A selector is bad, the two sides differ in count, or a particle is on both sides.
     """
-    pairs, sewing = [np.zeros((0, 2), dtype=np.int64)], [np.zeros(0)]
+    pairs, sewing = [cloth.seams[0]], [cloth.seams[1]]
     for k, section in enumerate(scene.cloth.stitches):
         where = f"cloth.stitches[{k}]"
         sides = []
         for side in ("a", "b"):
             try:
-                sides.append(select_pinned(getattr(section, side), mesh.grid_resolution, mesh.vertex_count,
-                                           x_rest=mesh.x))  # fmt: skip
+                sides.append(cloth.select(getattr(section, side)))
             except ValueError as error:
                 raise SceneError(f"{where}.{side}: {error}") from None
         a, b = sides[0], sides[1][::-1] if section.reverse else sides[1]
@@ -148,7 +178,7 @@ def stitches_from_scene(scene: Scene, mesh: TriangleMesh) -> tuple[np.ndarray, n
     return np.concatenate(pairs), np.concatenate(sewing)
 
 
-def handles_from_scene(scene: Scene, model: Model, pinned: np.ndarray) -> tuple[Handle, ...]:
+def handles_from_scene(scene: Scene, model: Model, cloth: Cloth, pinned: np.ndarray) -> tuple[Handle, ...]:
     """Build the cloth's handles; an attached one takes its particles' offsets from its object's pose at t = 0.
 
     Raises:
@@ -162,7 +192,7 @@ def handles_from_scene(scene: Scene, model: Model, pinned: np.ndarray) -> tuple[
     for k, section in enumerate(scene.cloth.handles):
         where = f"cloth.handles[{k}]"
         try:
-            particles = select_pinned(section.pin, model.grid_resolution, model.particle_count, x_rest=model.x_rest)
+            particles = cloth.select(section.pin)
         except ValueError as error:
             raise SceneError(f"{where}.pin: {error}") from None
         if not particles.size:
@@ -243,8 +273,12 @@ def material_from_scene(scene: Scene) -> Material:
         raise SceneError(f"material: {error}") from None
 
 
-def cloth_from_scene(scene: Scene) -> tuple[TriangleMesh, np.ndarray | None]:
-    """Build the cloth's rest mesh [m] and, for a mesh file with texture coordinates, its per-corner uv (T, 3, 2)."""
+def cloth_from_scene(scene: Scene) -> Cloth:
+    """Build the cloth from its mesh file or its builder (grid, disc, or a garment's panels).
+
+    Raises:
+        SceneError: A garment's panels or seams do not fit together.
+    """
     cloth = scene.cloth
     if cloth.mesh is not None:
         vertices, triangles, corner_uv = read_cloth_mesh(cloth.mesh)
@@ -253,11 +287,32 @@ def cloth_from_scene(scene: Scene) -> tuple[TriangleMesh, np.ndarray | None]:
         uv = np.zeros((len(x), 2))
         if corner_uv is not None:
             uv[triangles.ravel()] = corner_uv.reshape(-1, 2)  # a seam vertex keeps one of its uvs (for exports)
-        return TriangleMesh(x=x, triangles=triangles, uv=uv), corner_uv
+        return Cloth(TriangleMesh(x=x, triangles=triangles, uv=uv), corner_uv=corner_uv)
+    if cloth.shape == "panels":
+        return _garment(cloth)
     center = BUILDER_CENTER if cloth.center is None else cloth.center
     if cloth.shape == "disc":
-        return build_disc(cloth.radius, cloth.disc_rings, center=center, rotation=cloth.rotation), None
-    return build_grid(cloth.grid_resolution, cloth.size, center=center, rotation=cloth.rotation), None
+        return Cloth(build_disc(cloth.radius, cloth.disc_rings, center=center, rotation=cloth.rotation))
+    return Cloth(build_grid(cloth.grid_resolution, cloth.size, center=center, rotation=cloth.rotation))
+
+
+def _garment(cloth: ClothSection) -> Cloth:
+    panels = [
+        Panel(name=p.name, outline=np.asarray(p.outline), center=p.center, rotation=p.rotation, grain=p.grain,
+              wrap_radius=None if p.wrap is None else p.wrap.radius, wrap_axis="y" if p.wrap is None else p.wrap.axis)
+        for p in cloth.panels
+    ]  # fmt: skip
+    seams = []
+    for section in cloth.seams:
+        (a_panel, a_edge), (b_panel, b_edge) = (side.rsplit(":", 1) for side in (section.a, section.b))
+        seams.append(Seam(a_panel, int(a_edge), b_panel, int(b_edge), reverse=section.reverse))
+    try:
+        garment = build_garment(panels, seams, cloth.edge_length)
+    except ValueError as error:
+        raise SceneError(f"cloth.{error}") from None
+    sewing = np.array([cloth.seams[k].sewing_time for k in garment.seam_of_pair.tolist()], dtype=np.float64)
+    return Cloth(garment.mesh, flat=garment.flat, seams=(garment.seam_pairs, sewing),
+                 outline_edges=garment.outline_edges)  # fmt: skip
 
 
 _MOTION_KEYS = {"type", "velocity", "angular_velocity", "keyframes"}

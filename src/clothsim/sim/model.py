@@ -220,6 +220,7 @@ def build_model(
     material: Material | None = None,
     continuum: bool = False,
     corner_uv: npt.ArrayLike | None = None,
+    flat: npt.ArrayLike | None = None,
     self_collision: bool = False,
     thickness: float = 0.003,
     self_friction: float = 0.3,
@@ -243,6 +244,8 @@ def build_model(
         continuum: Add the membrane and bending energies of ``material`` on the mesh's triangles.
         corner_uv: Texture coordinates of each triangle corner, shape (T, 3, 2), whose u gives the warp;
             default: the mesh's per-vertex uv.
+        flat: Rest positions of the continuum terms [m], shape (N, 3), where the cloth does not start at rest (a
+            garment's panels laid flat, warp along x); default: the mesh's.
         self_collision: Keep the cloth from passing through itself.
         thickness: The cloth's thickness [m], > 0.
         self_friction: Coulomb coefficient between layers [-], >= 0.
@@ -296,7 +299,12 @@ def build_model(
     offset, neighbour, neighbour_spring = _neighbour_csr(springs.pairs, count)
     triangle_offset, triangle_of_vertex = _vertex_element_csr(mesh.triangles, count)
     packed = pack_colliders(tuple(colliders))
-    elastic = _continuum_terms(mesh, material, corner_uv) if continuum else _no_continuum_terms(count)
+    if flat is not None:
+        flat = np.asarray(flat, dtype=np.float64).reshape(-1, 3)
+        if flat.shape != mesh.x.shape or not np.all(np.isfinite(flat)):
+            raise ValueError(f"flat rest positions must be finite, shape {mesh.x.shape}")
+    rest = mesh if flat is None else TriangleMesh(x=flat, triangles=mesh.triangles, uv=flat[:, :2])  # warp along x
+    elastic = _continuum_terms(rest, material, corner_uv) if continuum else _no_continuum_terms(count)
     force_kind, force_params, force_gusts = pack_forces(tuple(forces))
     edges, triangle_edges, vertex_owner, edge_owner = feature_owners(mesh.triangles, count)
     edge_length = np.linalg.norm(mesh.x[edges[:, 1]] - mesh.x[edges[:, 0]], axis=1)

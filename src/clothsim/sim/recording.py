@@ -5,6 +5,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from clothsim.geometry.colliders import ColliderBase
+from clothsim.geometry.weld import Weld, weld
 from clothsim.sim.bodies import BodyBase
 
 
@@ -23,6 +24,8 @@ class Trajectory:
         colliders_q: Each collider's orientation as a unit quaternion (w, x, y, z), shape (frames + 1, C, 4).
         bodies_x: Each rigid body's centre of mass [m] at each state, shape (frames + 1, B, 3).
         bodies_q: Each rigid body's orientation (w, x, y, z), shape (frames + 1, B, 4).
+        vertex_class: Each particle's least stitched particle, itself included (``Model.vertex_class``), shape (N,);
+            exports weld each such set into one vertex. None: nothing is stitched.
     """
 
     x: np.ndarray
@@ -35,6 +38,13 @@ class Trajectory:
     colliders_q: np.ndarray
     bodies_x: np.ndarray
     bodies_q: np.ndarray
+    vertex_class: np.ndarray | None = None
+
+    @property
+    def welded(self) -> Weld:
+        """The cloth as exports write it: stitched particles merged (``clothsim.geometry.weld``)."""
+        classes = np.arange(len(self.x_rest)) if self.vertex_class is None else self.vertex_class
+        return weld(self.triangles, classes)
 
     @property
     def frame_count(self) -> int:
