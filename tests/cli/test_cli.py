@@ -82,6 +82,13 @@ def test_check_validates_without_running(tmp_path, capsys):
          "cloth.stitches[0]: a selects 32 particles and b 1"),
         (["check", "--set", "cloth.stitches=[{a = 'edge:left', b = 'edge:top'}]"],
          "cloth.stitches[0]: particle 992 is on both sides"),
+        (["check", "skirt", "--set", "cloth.seams[0].b='side:3'"], "cloth.seams[0].b: no panel named 'side'"),
+        (["check", "skirt", "--set", "cloth.seams[0].b='back:0'"], "a seam joins edges of equal length (within 1 %)"),
+        (["check", "skirt", "--set", "cloth.seams[0].a='front'"], 'expected "panel:K"'),
+        (["check", "skirt", "--set", "cloth.panels[0].outline=[[0, 0], [1, 1], [1, 0], [0, 1]]"],
+         "cloth.panels[0].outline: edges 0 and 2 cross"),
+        (["check", "skirt", "--set", "cloth.pin=['outline:front:9']"], "front has outline edges 0..3"),
+        (["check", "--set", "cloth.shape='panels'"], 'shape = "panels" needs [[cloth.panels]]'),
     ],
 )
 def test_bad_input_is_one_line_and_exit_code_2(capsys, argv, fragment):

@@ -152,10 +152,11 @@ CHECKS = {name: globals()[f"check_{name}"] for name in builtin_scenes() if f"che
 
 CONTACT_SCENES = {"torus_drop", "crumple", "napkin_ball"}  # measured frame by frame in tests/validation
 HANDLE_SCENES = {"pickup", "tablecloth"}  # tests/scenes/test_handle_scenes.py
+GARMENT_SCENES = {"skirt"}  # tests/scenes/test_garment.py
 
 
 def test_every_builtin_scene_has_checks():
-    missing = set(builtin_scenes()) - set(CHECKS) - {"hanging", "original"} - CONTACT_SCENES - HANDLE_SCENES
+    missing = set(builtin_scenes()) - set(CHECKS) - {"hanging", "original"} - CONTACT_SCENES - HANDLE_SCENES - GARMENT_SCENES
     assert not missing, f"add check_<name> for {sorted(missing)}"
 
 

@@ -21,6 +21,8 @@ SCENES = sorted(set(builtin_scenes()) - {"original"})  # the relaxation rule has
 
 def finer(name: str, factor: int) -> list[str]:
     scene = load_scene(name)
+    if scene.cloth.shape == "panels":
+        return [f"cloth.edge_length={scene.cloth.edge_length / factor}"]
     if scene.cloth.shape == "disc":
         return [f"cloth.resolution={scene.cloth.resolution[0] * factor}"]
     nx, ny = scene.cloth.resolution

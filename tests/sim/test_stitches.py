@@ -43,13 +43,16 @@ def test_the_pull_keeps_momentum_and_leaves_each_pair_at_its_allowed_gap():
     gap = np.linalg.norm(x[pairs[:, 1]] - x[pairs[:, 0]], axis=1)
     sewing = np.full(20, 2.0)
     x0, v0, dt, t = x.copy(), v.copy(), 0.01, 1.5
-    assert pull_stitches(x, v, inv_mass, pairs, gap, sewing, t, dt, True) == 20
+    none = strip()  # no colliders
+    colliders = (none.collider_kind, none.collider_params, none.collider_data, none.collider_rest_pose,
+                 none.collider_thickness)  # fmt: skip
+    assert pull_stitches(x, v, inv_mass, pairs, gap, sewing, t, dt, True, *colliders) == 20
     assert np.allclose(np.linalg.norm(x[pairs[:, 1]] - x[pairs[:, 0]], axis=1), gap * (1.0 - t / 2.0))
     mass = 1.0 / np.maximum(inv_mass, 1e-300)
     mass[[6, 7]] = 0.0  # the pinned pair pushes on its pin: momentum is kept by the others
     assert np.abs(mass @ (x - x0)).max() < 1e-12 and np.abs(mass @ (v - v0)).max() < 1e-10
     assert np.array_equal(x[7], x0[7]) and np.allclose(v - v0, (x - x0) / dt)
-    pull_stitches(x, v, inv_mass, pairs, gap, sewing, 3.0, dt, True)  # after the sewing time: closed
+    pull_stitches(x, v, inv_mass, pairs, gap, sewing, 3.0, dt, True, *colliders)  # after the sewing time: closed
     assert np.abs(x[pairs[:, 1]] - x[pairs[:, 0]]).max() < 1e-12
 
 
@@ -69,3 +72,20 @@ def test_self_collision_lets_a_stitch_close_and_stay_closed(solver):
     for state in frames(model, solver, 45)[31:]:  # from 0.02 s after the sewing time
         gap = np.linalg.norm(state.x[model.stitches[:, 1]] - state.x[model.stitches[:, 0]], axis=1)
         assert gap.max() < 1e-3, f"open at t = {state.t}"
+
+
+def test_a_pull_that_would_end_inside_a_collider_ends_on_its_side():
+    """Two particles on a sphere's offset surface, 90 deg apart: their midpoint is inside; the pull leaves both on
+    the offset surface instead, with the velocity change of that move."""
+    from clothsim.geometry.colliders import ColliderSphere
+
+    model = grid_model((2, 2), colliders=(ColliderSphere(center=(0.0, 0.0, 0.0), radius=0.5, thickness=0.01),))
+    colliders = (model.collider_kind, model.collider_params, model.collider_data, model.collider_rest_pose,
+                 model.collider_thickness)  # fmt: skip
+    x = np.array([[0.51, 0.0, 0.0], [0.0, 0.51, 0.0]])
+    v = np.zeros((2, 3))
+    pull_stitches(x, v, np.ones(2), np.array([[0, 1]]), np.array([0.7]), np.array([0.0]), 1.0, 0.01, True,
+                  *colliders)  # fmt: skip
+    np.testing.assert_allclose(np.linalg.norm(x, axis=1), 0.51, atol=1e-12)
+    np.testing.assert_allclose(x[0], x[1], atol=1e-12)
+    np.testing.assert_allclose(v, (x - [[0.51, 0.0, 0.0], [0.0, 0.51, 0.0]]) / 0.01, atol=1e-9)

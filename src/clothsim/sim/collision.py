@@ -57,7 +57,8 @@ class CollisionPass:
         start = time.perf_counter()
         if len(model.stitches):
             pull_stitches(state_out.x, state_out.v, model.inv_mass, model.stitches, model.stitch_gap,
-                          model.stitch_sewing, state_out.t, dt, dynamic)  # fmt: skip
+                          model.stitch_sewing, state_out.t, dt, dynamic, model.collider_kind, model.collider_params,
+                          model.collider_data, state_out.collider_pose, model.collider_thickness)  # fmt: skip
         if model.body_count:
             advance_bodies(state_in.bodies_x, state_in.bodies_q, state_in.bodies_v, state_in.bodies_w,
                            state_out.bodies_x, state_out.bodies_q, state_out.bodies_v, state_out.bodies_w,
