@@ -30,8 +30,8 @@ from clothsim.geometry.stencil import NO_SPRINGS, SpringClass, Springs, grid_spr
 from clothsim.io.collider_animation import read_collider_animation
 from clothsim.io.fabrics import preset
 from clothsim.io.mesh import read_cloth_mesh, read_mesh, read_mesh_in_file_order
-from clothsim.io.schema import ColliderBase as ColliderSectionBase
 from clothsim.io.schema import ClothSection, DragSection, MeshSection, Scene, WindSection
+from clothsim.io.schema import ColliderBase as ColliderSectionBase
 from clothsim.sim.bodies import BODIES, BodyBase, body_volume
 from clothsim.sim.forces import Force, ForceDrag, ForceWind, Gust
 from clothsim.sim.handle_driver import held

@@ -6,8 +6,9 @@ proportion to its inverse mass, so linear momentum is kept; a dynamic solver's v
 The allowed gap shrinks linearly from the pair's rest distance to zero over its sewing time (at once when that is
 0), then stays zero. A pulled particle is then put back on the colliders' side (the pull moves a pair to a point
 between them, which lies inside a convex collider when both rest on it: a seam across a hip). One Gauss-Seidel
-sweep per step, in order: a particle in several stitches is settled over a few steps. Self-collision takes stitched particles for one vertex (``Model.vertex_class``): the triangles around
-a closed stitch meet there as a mesh's triangles meet at a shared vertex.
+sweep per step, in order: a particle in several stitches is settled over a few steps. Self-collision takes stitched
+particles for one vertex (``Model.vertex_class``): the triangles around a closed stitch meet there as a mesh's
+triangles meet at a shared vertex.
 """
 
 import numpy as np
