@@ -37,14 +37,21 @@ def read_collider_animation(
         if positions.shape[1] != vertex_count:
             raise SceneError(f"{where}.animation: {animation} holds {positions.shape[1]} vertices per sample but the "
                              f"rest mesh has {vertex_count}")  # fmt: skip
-    if len(times) < 2 or np.any(np.diff(times) <= 0.0):
-        raise SceneError(f"{where}.animation: {animation} needs at least 2 samples at increasing times")
-    if times[-1] < duration * (1.0 - 1e-9):
-        raise SceneError(f"{where}.animation: {animation} ends at t = {times[-1]:.4g} s but the run lasts "
-                         f"{duration:.4g} s ({len(times)} samples at {fps:g} per second)")  # fmt: skip
-    if not np.isfinite(positions).all():
-        raise SceneError(f"{where}.animation: {animation} holds a position that is not finite")
+    check_animation(times, positions, animation, duration, where=f"{where}.animation")
     return np.asarray(times, dtype=np.float64), np.asarray(positions, dtype=np.float64)
+
+
+def check_animation(times: np.ndarray, positions: np.ndarray, source: str, duration: float, *, where: str) -> None:
+    """Raise SceneError, naming ``where`` and ``source``, unless the samples are at least two, at increasing times,
+    finite, and last the run's ``duration`` [s]."""
+    if len(times) < 2 or np.any(np.diff(times) <= 0.0):
+        raise SceneError(f"{where}: {source} needs at least 2 samples at increasing times")
+    if times[-1] < duration * (1.0 - 1e-9):
+        rate = (len(times) - 1) / times[-1]
+        raise SceneError(f"{where}: {source} ends at t = {times[-1]:.4g} s but the run lasts {duration:.4g} s "
+                         f"({len(times)} samples at {rate:.4g} per second)")  # fmt: skip
+    if not np.isfinite(positions).all():
+        raise SceneError(f"{where}: {source} holds a position that is not finite")
 
 
 def _obj_sequence(pattern: str, fps: float, vertex_count: int, where: str) -> tuple[np.ndarray, np.ndarray]:

@@ -21,6 +21,7 @@ from pydantic import (
 )
 
 from clothsim.geometry.stencil import NEIGHBOURHOODS
+from clothsim.io.animated_mesh import ANIMATED_MESH_SUFFIXES
 from clothsim.io.fabrics import preset_names
 from clothsim.sim.residual import DEFAULT_TOLERANCE
 from clothsim.solvers import DEFAULT_SOLVER, SOLVERS
@@ -395,7 +396,13 @@ class TorusSection(ColliderBase):
 
 class MeshSection(ColliderBase):
     type: Literal["mesh"]
-    path: str = Field(description="OBJ, STL or PLY file; relative to the scene file")
+    path: str = Field(
+        description="OBJ, STL or PLY file, or an Alembic (.abc) or USD (.usd, .usda, .usdc, .usdz) file whose mesh "
+        "moves with its own samples and times; relative to the scene file"
+    )
+    object: str | None = Field(
+        None, description='Alembic or USD: the mesh\'s path in the file, e.g. "/body"; default: its only mesh'
+    )
     scale: Positive | Positive3 = Field(1.0, description="Scale of the vertices [-]")
     rotation: Vec3 = Field((0.0, 0.0, 0.0), description="Rotation about the mesh origin, x then y then z [deg]")
     translate: Vec3 = Field((0.0, 0.0, 0.0), description="Where the mesh origin goes [m]")
@@ -421,6 +428,11 @@ class MeshSection(ColliderBase):
     def _animated(self):
         if self.animation_fps is not None and self.animation is None:
             raise ValueError("animation_fps needs an animation")
+        carries_animation = Path(self.path).suffix.lower() in ANIMATED_MESH_SUFFIXES
+        if carries_animation and self.animation is not None:
+            raise ValueError(f"{Path(self.path).name} carries its own animation; leave animation out")
+        if self.object is not None and not carries_animation:
+            raise ValueError("object names a mesh in an Alembic or USD file")
         return self
 
     @field_validator("animation")

@@ -7,6 +7,7 @@ scene's sections; a finished run's colliders and bodies are rebuilt by the same 
 import dataclasses
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -27,7 +28,8 @@ from clothsim.geometry.mesh import TriangleMesh, lumped_vertex_area
 from clothsim.geometry.panels import Panel, Seam, build_garment
 from clothsim.geometry.pins import select_pinned
 from clothsim.geometry.stencil import NO_SPRINGS, SpringClass, Springs, grid_springs
-from clothsim.io.collider_animation import read_collider_animation
+from clothsim.io.animated_mesh import ANIMATED_MESH_SUFFIXES, read_animated_mesh
+from clothsim.io.collider_animation import check_animation, read_collider_animation
 from clothsim.io.fabrics import preset
 from clothsim.io.mesh import read_cloth_mesh, read_mesh, read_mesh_in_file_order
 from clothsim.io.schema import ClothSection, DragSection, MeshSection, Scene, WindSection
@@ -326,16 +328,29 @@ def colliders_from_scene(scene: Scene) -> tuple[ColliderBase, ...]:
                  for k, section in enumerate(scene.colliders))  # fmt: skip
 
 
+def _mesh_animation(section: MeshSection, where: str, fps: float, duration: float):
+    """A deforming mesh's ``(triangles, times [s], positions (F, V, 3))``, or None for a rigid mesh."""
+    if Path(section.path).suffix.lower() in ANIMATED_MESH_SUFFIXES:
+        triangles, times, samples = read_animated_mesh(section.path, section.object, where=where)
+        check_animation(times, samples, section.path, duration, where=where)
+        return triangles, times, samples
+    if section.animation is None:
+        return None
+    vertices, triangles = read_mesh_in_file_order(section.path)
+    times, samples = read_collider_animation(section.animation, section.animation_fps or fps, len(vertices), duration,
+                                             where=where)  # fmt: skip
+    return triangles, times, samples
+
+
 def _collider(section: ColliderSectionBase, where: str, fps: float, duration: float) -> ColliderBase:
     motion = Motion(
         velocity=section.velocity,
         angular_velocity=section.angular_velocity,
         keyframes=tuple(Keyframe(t=key.t, center=key.center, rotation=key.rotation) for key in section.keyframes),
     )
-    if isinstance(section, MeshSection) and section.animation is not None:
-        vertices, triangles = read_mesh_in_file_order(section.path)
-        times, samples = read_collider_animation(section.animation, section.animation_fps or fps, len(vertices),
-                                                 duration, where=where)  # fmt: skip
+    animated = _mesh_animation(section, where, fps, duration) if isinstance(section, MeshSection) else None
+    if animated is not None:
+        triangles, times, samples = animated
         scale = np.asarray(section.scale)
         return ColliderDeformingMesh(
             triangles=triangles, times=times, samples=samples * scale,
