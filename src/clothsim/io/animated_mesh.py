@@ -2,9 +2,9 @@
 
 Both formats carry their own times, topology and transforms. The mesh named by its object path (Alembic) or prim
 path (USD) is read at every sample of its points, with its parents' transforms at that time applied, and converted
-to clothsim's frame (metres, Z up); its faces are fanned into triangles, counter-clockwise from outside. Alembic has no up axis in the file: it is
-read as Y up, the convention its writers follow (clothsim's own exporter included), with clockwise faces; USD
-gives its up axis, metres per unit and orientation.
+to clothsim's frame (metres, Z up); its faces are fanned into triangles, counter-clockwise from outside. Alembic
+has no up axis in the file: it is read as Y up, the convention its writers follow (clothsim's own exporter
+included), with clockwise faces; USD gives its up axis, metres per unit and orientation.
 """
 
 from pathlib import Path
