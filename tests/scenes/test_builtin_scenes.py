@@ -156,7 +156,8 @@ GARMENT_SCENES = {"skirt"}  # tests/scenes/test_garment.py
 
 
 def test_every_builtin_scene_has_checks():
-    missing = set(builtin_scenes()) - set(CHECKS) - {"hanging", "original"} - CONTACT_SCENES - HANDLE_SCENES - GARMENT_SCENES
+    elsewhere = CONTACT_SCENES | HANDLE_SCENES | GARMENT_SCENES
+    missing = set(builtin_scenes()) - set(CHECKS) - {"hanging", "original"} - elsewhere
     assert not missing, f"add check_<name> for {sorted(missing)}"
 
 

@@ -115,3 +115,23 @@ def test_a_particle_beside_the_swept_triangle_or_behind_an_open_one_is_left_alon
     assert push_particles(x_in, x_out, v_out, np.ones(2), start, end, triangles, 0.01, 0.0, False, 0.5,
                           bucket_start, entries, 0.01, pushed) == 0  # fmt: skip
     assert np.array_equal(x_out, x_in)
+
+
+def test_the_collider_gives_its_exact_distance_at_any_time(tmp_path):
+    """``signed_distance`` of the pulsing, moving icosphere at three times against the sphere it samples: within
+    0.6 % of its radius (its flat faces sag up to 0.44 % inside the sphere), negative inside, the normal radial."""
+    sphere = _sphere_scene(tmp_path)
+    (ball,) = build_simulation(load_scene(str(tmp_path / "scene.toml"))).model.colliders
+    rng = np.random.default_rng(7)
+    for time in (0.0, 0.137, 0.4):
+        y, radius = sphere(time)
+        radius /= 0.996
+        direction = rng.normal(size=(200, 3))
+        direction /= np.linalg.norm(direction, axis=1, keepdims=True)
+        distance = rng.uniform(0.3, 2.0, 200) * radius
+        points = (0.0, y, 0.5) + direction * distance[:, None]
+        phi, normal = ball.signed_distance(points, t=time)
+        np.testing.assert_allclose(phi, distance - radius, atol=0.006 * radius, err_msg=f"t = {time}")
+        clear = np.abs(distance - radius) > 0.01 * radius  # off the surface by more than the faces' sag
+        assert np.array_equal((phi < 0)[clear], (distance < radius)[clear])
+        assert np.all(np.sum(normal * direction, axis=1) > 0.95)

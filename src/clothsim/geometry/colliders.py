@@ -23,9 +23,11 @@ from clothsim.geometry.motion import (
     MOTION_WIDTH,
     POSE_WIDTH,
     collider_pose,
+    place_vertices,
     to_local,
     to_world_direction,
 )
+from clothsim.geometry.proximity import mesh_signed_distance
 
 Vec3 = tuple[float, float, float]
 Z_AXIS = (0.0, 0.0, 1.0)
@@ -272,7 +274,7 @@ class ColliderDeformingMesh(ColliderBase):
     """A triangle mesh whose vertices move: sampled positions over time, interpolated linearly.
 
     Contact is against its moving triangles (``clothsim.sim.moving_mesh_contact``), not a distance field:
-    the distance kernels see it as far from everything.
+    the distance kernels see it as far from everything. ``signed_distance`` is exact, triangle by triangle, for checks.
 
     Attributes:
         triangles: Its triangles, counter-clockwise seen from outside, shape (T, 3).
@@ -303,6 +305,17 @@ class ColliderDeformingMesh(ColliderBase):
     def surface(self) -> tuple[np.ndarray, np.ndarray]:
         """The mesh as it is at t = 0 (previews and exports do not follow its deformation yet)."""
         return self.samples[0], self.triangles
+
+    def signed_distance(self, x: Vec3Array, t: float = 0.0) -> tuple[FloatArray, Vec3Array]:
+        """Return ``(phi (N,) [m], normal (N, 3))`` at world points ``x`` [m] to the mesh as it is at ``t`` [s]: exact,
+        by every triangle, negative inside a closed mesh (``clothsim.geometry.proximity.mesh_signed_distance``)."""
+        packed = pack_colliders((self,))
+        pose = np.empty(POSE_WIDTH)
+        collider_pose(t, packed.rest_pose[0], packed.motion[0], packed.keyframes, pose)
+        vertices = np.empty((self.samples.shape[1], 3))
+        place_vertices(np.asarray(self.times, dtype=np.float64), np.asarray(self.samples, dtype=np.float64), t, pose,
+                       vertices)  # fmt: skip
+        return mesh_signed_distance(x, vertices, self.triangles, self.closed)
 
 
 def f_order(values: np.ndarray) -> FloatArray:

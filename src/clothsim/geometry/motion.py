@@ -140,3 +140,27 @@ def to_world(pose, x, y, z):
     """Return ``center + R x``: a point of the collider's frame in the world."""
     wx, wy, wz = to_world_direction(pose, x, y, z)
     return pose[0] + wx, pose[1] + wy, pose[2] + wz
+
+
+@njit(cache=True)
+def place_vertices(times, samples, t, pose, out):
+    """Write the collider's vertices at time t [s] into ``out`` (V, 3), in the world."""
+    last = len(times) - 1
+    if t <= times[0]:
+        k, u = 0, 0.0
+    elif t >= times[last]:
+        k, u = last - 1, 1.0
+    else:
+        low, high = 0, last
+        while high - low > 1:  # times[low] <= t < times[high]
+            middle = (low + high) // 2
+            if times[middle] <= t:
+                low = middle
+            else:
+                high = middle
+        k, u = low, (t - times[low]) / (times[low + 1] - times[low])
+    for i in range(out.shape[0]):
+        lx = (1.0 - u) * samples[k, i, 0] + u * samples[k + 1, i, 0]
+        ly = (1.0 - u) * samples[k, i, 1] + u * samples[k + 1, i, 1]
+        lz = (1.0 - u) * samples[k, i, 2] + u * samples[k + 1, i, 2]
+        out[i, 0], out[i, 1], out[i, 2] = to_world(pose, lx, ly, lz)

@@ -1,9 +1,9 @@
 """Exact proximity queries between triangle-mesh features, compiled.
 
 Closest points point-triangle, segment-segment and segment-triangle, a triangle-triangle overlap test, the
-list of self-intersecting triangle pairs of a mesh (uniform-grid broad phase), and a count of segments crossing
-a mesh's triangles. The closest-point kernels take
-and return scalars so that they inline into other kernels; all arithmetic is float64.
+list of self-intersecting triangle pairs of a mesh (uniform-grid broad phase), a count of segments crossing
+a mesh's triangles, and the exact signed distance to a mesh (by every triangle, for checks). The closest-point
+kernels take and return scalars so that they inline into other kernels; all arithmetic is float64.
 """
 
 import numpy as np
@@ -742,3 +742,57 @@ def _segment_crossings(x, triangles, a, b):
             if not outside and _segment_triangle_intersect(a[k], b[k], p0, p1, p2, nx, ny, nz, 0.0):
                 count += 1
     return count
+
+
+def mesh_signed_distance(x: np.ndarray, vertices: np.ndarray, triangles: np.ndarray, closed: bool):
+    """Exact distance from each point to a triangle mesh, by every triangle (for checks, not the step path).
+
+    Args:
+        x: Points [m], shape (N, 3).
+        vertices, triangles: The mesh [m], counter-clockwise seen from outside.
+        closed: Whether the mesh is closed: then points inside it (generalised winding number above one half, Jacobson
+            et al. 2013) get a negative distance; an open mesh has no inside.
+
+    Returns:
+        ``(phi (N,) [m], normal (N, 3))``: the signed distance and the unit direction from the nearest surface point
+        to the point (outward inside too; the nearest face's normal for a point on the surface).
+    """
+    x = np.ascontiguousarray(x, dtype=np.float64).reshape(-1, 3)
+    phi, normal = np.empty(len(x)), np.empty_like(x)
+    _mesh_distance(x, np.ascontiguousarray(vertices, dtype=np.float64), np.ascontiguousarray(triangles, np.int64),
+                   closed, phi, normal)  # fmt: skip
+    return phi, normal
+
+
+@njit(cache=True, parallel=True)
+def _mesh_distance(x, vertices, triangles, closed, phi, normal):
+    for p in prange(x.shape[0]):
+        px, py, pz = x[p, 0], x[p, 1], x[p, 2]
+        best, nearest, winding = np.inf, 0, 0.0
+        cx = cy = cz = 0.0
+        for t in range(triangles.shape[0]):
+            a, b, c = vertices[triangles[t, 0]], vertices[triangles[t, 1]], vertices[triangles[t, 2]]
+            d2, wa, wb, wc = point_triangle_closest(px, py, pz, a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2])
+            if d2 < best:
+                best, nearest = d2, t
+                cx = wa * a[0] + wb * b[0] + wc * c[0]
+                cy = wa * a[1] + wb * b[1] + wc * c[1]
+                cz = wa * a[2] + wb * b[2] + wc * c[2]
+            if closed:  # the solid angle of the triangle seen from p (Van Oosterom and Strackee 1983)
+                ra, rb, rc = a - x[p], b - x[p], c - x[p]
+                la, lb, lc = np.sqrt(ra @ ra), np.sqrt(rb @ rb), np.sqrt(rc @ rc)
+                triple = ra[0] * (rb[1] * rc[2] - rb[2] * rc[1]) - ra[1] * (rb[0] * rc[2] - rb[2] * rc[0]) \
+                    + ra[2] * (rb[0] * rc[1] - rb[1] * rc[0])  # fmt: skip
+                below = la * lb * lc + (ra @ rb) * lc + (rb @ rc) * la + (rc @ ra) * lb
+                winding += 2.0 * np.arctan2(triple, below)
+        distance = np.sqrt(best)
+        inside = closed and winding / (4.0 * np.pi) > 0.5
+        phi[p] = -distance if inside else distance
+        if distance > 0.0:
+            sign = -1.0 if inside else 1.0
+            normal[p, 0], normal[p, 1], normal[p, 2] = sign * (px - cx) / distance, sign * (py - cy) / distance, \
+                sign * (pz - cz) / distance  # fmt: skip
+        else:
+            a, b, c = vertices[triangles[nearest, 0]], vertices[triangles[nearest, 1]], vertices[triangles[nearest, 2]]
+            n = np.cross(b - a, c - a)
+            normal[p] = n / np.sqrt(n @ n)

@@ -24,7 +24,7 @@ deforming meshes.
 import numpy as np
 from numba import njit, prange
 
-from clothsim.geometry.motion import to_world
+from clothsim.geometry.motion import place_vertices
 from clothsim.geometry.proximity import point_triangle_closest
 from clothsim.sim.model import Model
 
@@ -80,30 +80,6 @@ def resolve_moving_mesh_contacts(model: Model, x_in, x_out, v_out, dt: float, wo
                                    model.collider_thickness[c], model.collider_friction[c, 1], work.closed,
                                    work.cell, work.bucket_start, work.entries, dt, work.pushed)  # fmt: skip
     return touching
-
-
-@njit(cache=True)
-def place_vertices(times, samples, t, pose, out):
-    """Write the collider's vertices at time t [s] into ``out`` (V, 3), in the world."""
-    last = len(times) - 1
-    if t <= times[0]:
-        k, u = 0, 0.0
-    elif t >= times[last]:
-        k, u = last - 1, 1.0
-    else:
-        low, high = 0, last
-        while high - low > 1:  # times[low] <= t < times[high]
-            middle = (low + high) // 2
-            if times[middle] <= t:
-                low = middle
-            else:
-                high = middle
-        k, u = low, (t - times[low]) / (times[low + 1] - times[low])
-    for i in range(out.shape[0]):
-        lx = (1.0 - u) * samples[k, i, 0] + u * samples[k + 1, i, 0]
-        ly = (1.0 - u) * samples[k, i, 1] + u * samples[k + 1, i, 1]
-        lz = (1.0 - u) * samples[k, i, 2] + u * samples[k + 1, i, 2]
-        out[i, 0], out[i, 1], out[i, 2] = to_world(pose, lx, ly, lz)
 
 
 @njit(cache=True, inline="always")
