@@ -135,8 +135,10 @@ def test_two_layers_moving_together_are_not_held_back():
 def test_repulsion_separates_to_the_thickness_keeping_momentum_unless_bounded(gap):
     """Two sheets closer than the 4 mm thickness, at rest: the pass pushes them apart to it.
 
-    From 3.8 mm the push (0.1 mm each) stays within the step bound and linear momentum is kept to
-    round-off; from 1 mm the bound (0.4 mm a step) shortens the push, which then takes several steps.
+    From 3.8 mm the push (0.1 mm each) stays within the step bound; from 1 mm the bound (0.4 mm a step) shortens
+    the push, which then takes several steps. An overlap the step began with is undone as a move: the sheets do
+    not fly apart (only friction between the pushes, about 1 mm/s, becomes velocity). Where the step itself
+    brought them closer (0.5 mm), undoing that approach is velocity, and linear momentum is kept to round-off.
     """
     mesh = two_sheets(gap)
     model = sheet_model(mesh, friction=0.5)
@@ -145,9 +147,16 @@ def test_repulsion_separates_to_the_thickness_keeping_momentum_unless_bounded(ga
     v = np.zeros_like(x)
     resolve_self_collisions(model, np.array(mesh.x), x, v, 1e-3, work, dynamic=True)
     assert work.contacts > 50
-    momentum = np.abs((model.mass[:, None] * v).sum(axis=0)).max() / np.abs(model.mass[:, None] * v).sum()
     if gap > 0.9 * THICKNESS:
-        assert momentum < 1e-12
+        assert np.abs(v[:, 2]).max() < 1e-5  # m/s, against the push's 0.1 m/s over the step
+        approached = two_sheets(gap + 0.0005).x
+        x, v = np.array(mesh.x), np.zeros_like(x)
+        resolve_self_collisions(model, approached, x, v, 1e-3, SelfCollisionWorkspace(model.particle_count,
+                                model.triangle_count), dynamic=True)  # fmt: skip
+        speeds = np.abs(model.mass[:, None] * v).sum()
+        assert speeds > 1e-6
+        assert np.abs((model.mass[:, None] * v).sum(axis=0)).max() < 1e-12 * speeds
+        x = np.array(mesh.x)
     for _ in range(20):
         resolve_self_collisions(model, x.copy(), x, v, 1e-3, work, dynamic=True)
     n2 = 100

@@ -48,7 +48,10 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
    (a garment's front and back) are layers; a cloth much finer than its thickness repels none of its
    own neighbours.
 5. The bound is applied last (displacements relative to u longer than it are shortened; then step 3's
-   check again), then the velocities of a dynamic solver change by ``dx / dt``.
+   check again), then the velocities of a dynamic solver change by ``dx / dt``, less, for a particle the bound
+   left alone, its share of the pushes that undid an overlap its pair began the step with (a push beyond what the
+   step closed: post-stabilisation, Cline and Pai 2003, "Post-stabilization for rigid body simulation with contact
+   and constraints"). Layers pressed together stay in contact instead of bouncing apart at ``push / dt``.
 
 Kinematic particles (a handle's, ``clothsim.sim.handles``) are bounded like the others, so the guarantee holds
 for them too: where the bound holds one back, its handle's next step brings it back to its path.
@@ -122,6 +125,7 @@ class SelfCollisionWorkspace:
         self.listed, self.lists = False, 0
         self.layer_offset, self.layer = None, None  # layer_neighbours of the cloth, found at the first list
         self.x_before = np.zeros((particle_count, 3))
+        self.settle = np.zeros((particle_count, 3))  # the pass's moves that do not become velocity
         self.clamped = np.zeros(particle_count, dtype=np.bool_)
         self.move, self.drift_move = np.zeros(3), np.zeros(3)
         self.drift = np.zeros(particle_count)
@@ -147,8 +151,9 @@ def resolve_self_collisions(
 ) -> None:
     """Apply the self-collision pass (module docstring) to the step ``x_in -> x_out`` [m], in place.
 
-    ``v_out`` [m/s] gains ``dx / dt`` for every change dx when ``dynamic``. ``collider_pose``: the colliders'
-    poses at the step's end (``State.collider_pose``), needed when the model has colliders.
+    ``v_out`` [m/s] gains ``dx / dt`` for every change dx when ``dynamic``, less the moves that are not velocity
+    (module docstring, step 5). ``collider_pose``: the colliders' poses at the step's end
+    (``State.collider_pose``), needed when the model has colliders.
     """
     clamped = _bounded_pass(model, x_in, x_out, v_out, dt, work, dynamic, common=True)
     # a clamp pulls a particle towards x_in + u, which for a particle held by a collider may lie inside it:
@@ -156,8 +161,8 @@ def resolve_self_collisions(
     if clamped and work.move.any() and model.collider_kind.shape[0]:
         if _sank(x_out, work.x_before, work.clamped, model.collider_kind, model.collider_params, model.collider_data,
                  collider_pose, model.collider_thickness):  # fmt: skip
-            if dynamic:  # undo the pass's velocity change, dx / dt
-                v_out -= (x_out - work.x_before) / dt
+            if dynamic:  # undo the pass's velocity change
+                v_out -= (x_out - work.x_before - work.settle * ~work.clamped[:, None]) / dt
             x_out[:] = work.x_before
             work.move[:] = 0.0
             _bounded_pass(model, x_in, x_out, v_out, dt, work, dynamic, common=False)
@@ -187,13 +192,14 @@ def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorks
     if near == 0 and work.capped == 0:
         return 0  # no pair could close or be repelled, and no step outran the cap: nothing to move
     work.x_before[:] = x_out
+    work.settle[:] = 0.0
     move = work.move
     bounds = (pairs, work.near[:near], model.triangles, model.edges, x_in, x_out, work.distance, work.reach,
               SAFE_FRACTION, work.bound, work.partial_bound)  # fmt: skip
     work.bound[:] = work.reach
     _vertex_bounds(*bounds, True)
     work.contacts = _repel(pairs, work.near[:near], model.triangles, model.edges, x_in, x_out, model.inv_mass,
-                           model.thickness, model.self_friction, work.one_layer, work.active)  # fmt: skip
+                           model.thickness, model.self_friction, work.one_layer, work.active, work.settle)  # fmt: skip
     work.clamped[:] = False
     _apply_bound(x_in, x_out, move, work.bound, work.clamped)
     # a clamp changes its vertex's move, so pairs that moved as one may not any more: check them again
@@ -205,7 +211,7 @@ def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorks
         _vertex_bounds(*bounds, False)  # unsettled: bound every pair the reaches could close
         _apply_bound(x_in, x_out, move, work.bound, work.clamped)
     if dynamic:
-        _add_velocity_change(x_out, work.x_before, dt, v_out)
+        _add_velocity_change(x_out, work.x_before, work.settle, work.clamped, dt, v_out)
     work.held = int(np.count_nonzero(work.clamped))
     return work.held
 
@@ -790,7 +796,7 @@ def _vertex_bounds(pairs, near, triangles, edges, x_in, x_out, distance, reach, 
 
 
 @njit(cache=True)
-def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction, one_layer, active):
+def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction, one_layer, active, settle):
     """Push near pairs closer than ``thickness`` apart, with friction (module docstring); return how many were.
 
     Pairs of one layer (``one_layer``, ``_mark_one_layer``) are skipped.
@@ -829,10 +835,15 @@ def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction
                 uy += c * (x[i, 1] - x_in[i, 1])
                 uz += c * (x[i, 2] - x_in[i, 2])
             sx, sy, sz = friction_limited_push(push, nx, ny, nz, ux, uy, uz, friction, weight)
+            # the push beyond this step's approach undoes an overlap the pair already had: a move, not a velocity
+            overlap = (push - min(push, max(0.0, -(ux * nx + uy * ny + uz * nz)))) / weight
             for i, c, w in ((i0, c0, w0), (i1, c1, w1), (i2, c2, w2), (i3, c3, w3)):
                 x[i, 0] += c * w * sx
                 x[i, 1] += c * w * sy
                 x[i, 2] += c * w * sz
+                settle[i, 0] += c * w * overlap * nx
+                settle[i, 1] += c * w * overlap * ny
+                settle[i, 2] += c * w * overlap * nz
     return contacts
 
 
@@ -853,8 +864,9 @@ def _apply_bound(x_in, x_out, move, bound, clamped):
 
 
 @njit(cache=True, parallel=True)
-def _add_velocity_change(x_out, x_before, dt, v_out):
-    """v_out += (x_out - x_before) / dt: the pass's moves become velocity."""
+def _add_velocity_change(x_out, x_before, settle, clamped, dt, v_out):
+    """v_out += (x_out - x_before - settle) / dt: the pass's moves become velocity, but for ``settle`` where the
+    bound left the move as the repulsion made it."""
     for p in prange(x_out.shape[0]):
         for k in range(3):
-            v_out[p, k] += (x_out[p, k] - x_before[p, k]) / dt
+            v_out[p, k] += (x_out[p, k] - x_before[p, k] - (0.0 if clamped[p] else settle[p, k])) / dt
