@@ -8,7 +8,9 @@ torus_drop: a body and a heap), measured over their whole runs, with how often t
 (3) a strip finer than its thickness (1.1 mm edges, 3 mm) that never meets itself, off against on, and the
 largest distance between the two runs' final positions (zero: self-collision left it alone); (4) the table
 at 64 x 64 and 128 x 128 (box edges against the cloth's triangles): steps/s, collision share, triangles pushed
-off an edge at a frame's last step (mean), and the most box edges crossing the cloth in any frame (exact test; zero).
+off an edge at a frame's last step (mean), and the most box edges crossing the cloth in any frame (exact test; zero);
+(5) the default scene with the default solver and model once the cloth has landed (frames 21-50), self-collision
+off and on, with Newton's iterations per step.
 Run: ``.venv/bin/python benchmarks/collision.py``.
 """
 
@@ -80,6 +82,29 @@ def main() -> None:
     print("\ntable (box edges)   steps/s   collision share   edge contacts at a frame   most edges crossing")
     for n, frames in ((64, 149), (128, 60)):
         print(f"{n:>3d} x {n:<14d}" + table_edges(n, frames))
+    print("\nlanded drape, implicit_euler, frames 21-50   off [steps/s]   on [steps/s]   on/off   Newton iterations")
+    (off, off_sweeps), (on, on_sweeps) = landed_drape(False), landed_drape(True)
+    print(f"{'':>42s}{off:>16.2f}{on:>15.2f}{on / off:>9.2f}{off_sweeps:>11.2f} / {on_sweeps:.2f}")
+
+
+def landed_drape(self_collision: bool, *, landed: int = 20, frames: int = 30) -> tuple[float, float]:
+    """Return (steps/s, Newton iterations per step) of the default scene under the default solver and model over
+    ``frames`` frames after the first ``landed`` (the cloth on the sphere)."""
+    overrides = ['solver.name="implicit_euler"', 'cloth.model="continuum"', f"output.frames={landed + frames + 1}",
+                 f"cloth.self_collision={str(self_collision).lower()}"]  # fmt: skip
+    sim = build_simulation(load_scene("sphere", overrides))
+    run = simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
+                   frame_count=landed + frames + 1)  # fmt: skip
+    for _ in range(landed + 1):
+        next(run)
+    sim.solver.collisions.take_seconds()
+    sim.solver.convergence(sim.model)
+    start = time.perf_counter()
+    for _ in run:
+        pass
+    wall = time.perf_counter() - start
+    _, steps = sim.solver.collisions.take_seconds()
+    return steps / wall, sim.solver.convergence(sim.model)["sweeps"]
 
 
 def table_edges(n: int, frames: int) -> str:

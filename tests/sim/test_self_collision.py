@@ -149,14 +149,12 @@ def test_repulsion_separates_to_the_thickness_keeping_momentum_unless_bounded(ga
     assert work.contacts > 50
     if gap > 0.9 * THICKNESS:
         assert np.abs(v[:, 2]).max() < 1e-5  # m/s, against the push's 0.1 m/s over the step
-        approached = two_sheets(gap + 0.0005).x
-        x, v = np.array(mesh.x), np.zeros_like(x)
-        resolve_self_collisions(model, approached, x, v, 1e-3, SelfCollisionWorkspace(model.particle_count,
-                                model.triangle_count), dynamic=True)  # fmt: skip
-        speeds = np.abs(model.mass[:, None] * v).sum()
-        assert speeds > 1e-6
-        assert np.abs((model.mass[:, None] * v).sum(axis=0)).max() < 1e-12 * speeds
-        x = np.array(mesh.x)
+        closed, v_closed = np.array(mesh.x), np.zeros_like(x)  # the step came 0.5 mm closer
+        fresh = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
+        resolve_self_collisions(model, two_sheets(gap + 0.0005).x, closed, v_closed, 1e-3, fresh, dynamic=True)
+        momenta = model.mass[:, None] * v_closed
+        assert np.abs(momenta).sum() > 1e-6
+        assert np.abs(momenta.sum(axis=0)).max() < 1e-12 * np.abs(momenta).sum()
     for _ in range(20):
         resolve_self_collisions(model, x.copy(), x, v, 1e-3, work, dynamic=True)
     n2 = 100

@@ -162,7 +162,7 @@ def resolve_self_collisions(
         if _sank(x_out, work.x_before, work.clamped, model.collider_kind, model.collider_params, model.collider_data,
                  collider_pose, model.collider_thickness):  # fmt: skip
             if dynamic:  # undo the pass's velocity change
-                v_out -= (x_out - work.x_before - work.settle * ~work.clamped[:, None]) / dt
+                v_out -= (x_out - work.x_before - work.settle) / dt
             x_out[:] = work.x_before
             work.move[:] = 0.0
             _bounded_pass(model, x_in, x_out, v_out, dt, work, dynamic, common=False)
@@ -201,17 +201,17 @@ def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorks
     work.contacts = _repel(pairs, work.near[:near], model.triangles, model.edges, x_in, x_out, model.inv_mass,
                            model.thickness, model.self_friction, work.one_layer, work.active, work.settle)  # fmt: skip
     work.clamped[:] = False
-    _apply_bound(x_in, x_out, move, work.bound, work.clamped)
+    _apply_bound(x_in, x_out, move, work.bound, work.clamped, work.settle)
     # a clamp changes its vertex's move, so pairs that moved as one may not any more: check them again
     for _ in range(SETTLE_ROUNDS):
         if not _vertex_bounds(*bounds, True):
             break
-        _apply_bound(x_in, x_out, move, work.bound, work.clamped)
+        _apply_bound(x_in, x_out, move, work.bound, work.clamped, work.settle)
     else:
         _vertex_bounds(*bounds, False)  # unsettled: bound every pair the reaches could close
-        _apply_bound(x_in, x_out, move, work.bound, work.clamped)
+        _apply_bound(x_in, x_out, move, work.bound, work.clamped, work.settle)
     if dynamic:
-        _add_velocity_change(x_out, work.x_before, work.settle, work.clamped, dt, v_out)
+        _add_velocity_change(x_out, work.x_before, work.settle, dt, v_out)
     work.held = int(np.count_nonzero(work.clamped))
     return work.held
 
@@ -848,8 +848,11 @@ def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction
 
 
 @njit(cache=True, parallel=True)
-def _apply_bound(x_in, x_out, move, bound, clamped):
-    """Shorten every displacement relative to ``move`` to ``bound`` [m]; mark the particles shortened in ``clamped``."""
+def _apply_bound(x_in, x_out, move, bound, clamped, settle):
+    """Shorten every displacement relative to ``move`` to ``bound`` [m]; mark the particles shortened in ``clamped``.
+
+    A shortened move may no longer hold the pushes that undid an old overlap, so all of it becomes velocity: its
+    ``settle`` is dropped."""
     for p in prange(x_in.shape[0]):
         dx = x_out[p, 0] - x_in[p, 0] - move[0]
         dy = x_out[p, 1] - x_in[p, 1] - move[1]
@@ -861,12 +864,12 @@ def _apply_bound(x_in, x_out, move, bound, clamped):
             x_out[p, 1] = x_in[p, 1] + move[1] + scale * dy
             x_out[p, 2] = x_in[p, 2] + move[2] + scale * dz
             clamped[p] = True
+            settle[p, 0] = settle[p, 1] = settle[p, 2] = 0.0
 
 
 @njit(cache=True, parallel=True)
-def _add_velocity_change(x_out, x_before, settle, clamped, dt, v_out):
-    """v_out += (x_out - x_before - settle) / dt: the pass's moves become velocity, but for ``settle`` where the
-    bound left the move as the repulsion made it."""
+def _add_velocity_change(x_out, x_before, settle, dt, v_out):
+    """v_out += (x_out - x_before - settle) / dt: the pass's moves become velocity, but for ``settle``."""
     for p in prange(x_out.shape[0]):
         for k in range(3):
-            v_out[p, k] += (x_out[p, k] - x_before[p, k] - (0.0 if clamped[p] else settle[p, k])) / dt
+            v_out[p, k] += (x_out[p, k] - x_before[p, k] - settle[p, k]) / dt
