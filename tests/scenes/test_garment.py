@@ -178,7 +178,8 @@ def test_the_skirt_is_sewn_and_settles_on_the_hips():
     the cloth, the welded skirt never through itself, no particle deeper in a collider's offset than the cloth's
     thickness (the handle scenes' rule), and the seams closed from 0.1 s after their sewing time: nine pairs in ten
     within 1 mm, every pair within 5 mm. (The pairs at the hem's corners stay 2-4 mm apart: self-collision runs
-    after the stitches' pull and parts them where the hem folds; the issue's 1 mm is not met there.)"""
+    after the stitches' pull and parts them where the hem folds; the issue's 1 mm is not met there.) Then it rests
+    on the hips as a cone of cotton must (below)."""
     sim, frames = run_checked("skirt", ["output.frames=20"], depth=0.003)
     model = sim.model
     weld = weld_of(model.triangles, model.vertex_class)
@@ -188,8 +189,11 @@ def test_the_skirt_is_sewn_and_settles_on_the_hips():
         if frame.t >= 0.3 - 1e-9:
             gap = np.linalg.norm(frame.x[pairs[:, 0]] - frame.x[pairs[:, 1]], axis=1)
             assert np.mean(gap < 1e-3) >= 0.9 and gap.max() < 5e-3, f"t = {frame.t}: {np.sort(gap)[-4:]}"
-    last = frames[-1].x
-    hips_top, hips_centre = 0.85 + 0.15, 0.85
-    assert last[:, 2].max() < hips_top  # it fell from the torso to the hips
-    assert last[:, 2].max() > hips_centre + 0.05  # and hangs on them: its waist above their widest
-    assert last[:, 2].min() > 0.3  # not slid down to the floor
+    # The skirt is a cone frustum 0.72 m round at the waist, 1.2 m at the hem and 0.45 m long. Cotton barely
+    # stretches, so it rests where it is as wide as the hips' widest circle (2 pi 0.152 m, their 0.15 m and the 2 mm
+    # offset): 0.22 m below its waist, which is then 0.217 m above the hips' centre at 0.85 m, at 1.067 m, less
+    # what the skirt's cone sags. The waist cannot come down to where the hips are as wide as it (0.95 m) without
+    # stretching the skirt below it over them by a third.
+    waist = frames[-1].x[:, 2].max()
+    assert 0.95 < waist < 1.067 + 0.005  # fell from 1.3 m onto the hips, and rests on them
+    assert frames[-1].x[:, 2].min() > 0.5  # the hem, 0.45 m below, not slid down

@@ -89,3 +89,47 @@ def test_a_pull_that_would_end_inside_a_collider_ends_on_its_side():
     np.testing.assert_allclose(np.linalg.norm(x, axis=1), 0.51, atol=1e-12)
     np.testing.assert_allclose(x[0], x[1], atol=1e-12)
     np.testing.assert_allclose(v, (x - [[0.51, 0.0, 0.0], [0.0, 0.51, 0.0]]) / 0.01, atol=1e-9)
+
+
+@pytest.mark.parametrize("t", [0.5, 1.5, 3.0])  # s: open, pulled in (slack or taut), closed
+def test_the_stitch_springs_forces_and_hessian_are_derivatives_of_their_energy(t):
+    """The implicit solvers' stitch term: force = -dE/dx and Hessian = -df/dx (central differences), with each
+    pair's allowed gap shrinking to zero by the sewing time (2 s) and no force on a pair closer than allowed."""
+    from clothsim.sim.stitches import add_stitch_forces, add_stitch_hessian, allowed_gap, stitch_energy
+
+    rng = np.random.default_rng(5)
+    x = rng.normal(size=(8, 3)) * 0.1
+    pairs = np.array([[0, 1], [2, 3], [4, 5], [6, 7]], dtype=np.int32)
+    gap = np.linalg.norm(x[pairs[:, 1]] - x[pairs[:, 0]], axis=1) * np.array([0.5, 1.2, 2.0, 1.0])
+    sewing, k = np.full(4, 2.0), 3.0e4
+    slot = np.arange(16).reshape(4, 4)  # blocks aa, ab, ba, bb of each stitch, in their own slots
+
+    def forces(y):
+        f = np.zeros_like(y)
+        add_stitch_forces(y, pairs, gap, sewing, t, k, f)
+        return f
+
+    def dense_hessian(y):
+        values = np.zeros((16, 3, 3))
+        add_stitch_hessian(y, pairs, gap, sewing, t, k, slot, values)
+        h = np.zeros((24, 24))
+        for s, (a, b) in enumerate(pairs):
+            for corner, (i, j) in enumerate(((a, a), (a, b), (b, a), (b, b))):
+                h[3 * i : 3 * i + 3, 3 * j : 3 * j + 3] += values[slot[s, corner]]
+        return h
+
+    step = 1e-6
+    force_fd, hessian_fd = np.zeros(24), np.zeros((24, 24))
+    for column in range(24):
+        plus, minus = x.copy().ravel(), x.copy().ravel()
+        plus[column] += step
+        minus[column] -= step
+        plus, minus = plus.reshape(8, 3), minus.reshape(8, 3)
+        force_fd[column] = -(stitch_energy(plus, pairs, gap, sewing, t, k) -
+                             stitch_energy(minus, pairs, gap, sewing, t, k)) / (2 * step)  # fmt: skip
+        hessian_fd[:, column] = -(forces(plus) - forces(minus)).ravel() / (2 * step)
+    np.testing.assert_allclose(forces(x).ravel(), force_fd, atol=1e-6 * k * 0.1)
+    np.testing.assert_allclose(dense_hessian(x), hessian_fd, atol=1e-5 * k)
+    length = np.linalg.norm(x[pairs[:, 1]] - x[pairs[:, 0]], axis=1)
+    slack = np.array([length[s] <= allowed_gap(gap[s], 2.0, t) for s in range(4)])
+    assert np.all(forces(x)[pairs[slack]] == 0.0) and (t < 2.0 or not slack.any())

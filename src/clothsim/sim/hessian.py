@@ -34,6 +34,8 @@ class BlockPattern:
         spring_slot: Slots of the blocks (pp, pq, qp, qq) of each spring, shape (spring_count, 4).
         triangle_slot: Slots of block (a, b) at ``3 a + b`` of each membrane triangle, shape (T, 9).
         bend_slot: Slots of block (a, b) at ``4 a + b`` of each hinge, shape (bend_count, 16).
+        stitch_slot: Slots of the blocks (aa, ab, ba, bb) of each stitch, shape (stitch_count, 4)
+            (``clothsim.sim.stitches.add_stitch_hessian``).
         triangle_scratch: Strain gradients of each membrane triangle during assembly, shape (T, 3, 3, 3).
         triangle_rows: Rows of d F / d x of each membrane triangle during assembly, shape (T, 3, 2).
     """
@@ -44,6 +46,7 @@ class BlockPattern:
     spring_slot: np.ndarray
     triangle_slot: np.ndarray
     bend_slot: np.ndarray
+    stitch_slot: np.ndarray
     triangle_scratch: np.ndarray
     triangle_rows: np.ndarray
 
@@ -59,6 +62,7 @@ def block_pattern(model: Model) -> BlockPattern:
         model.springs.reshape(-1, 2),
         model.triangles if model.continuum else np.zeros((0, 3), np.int32),
         model.bend_element.reshape(-1, 4),
+        model.stitches.reshape(-1, 2),
     ]
     keys = [np.arange(count, dtype=np.int64) * (count + 1)]
     for elements in element_sets:
@@ -74,7 +78,7 @@ def block_pattern(model: Model) -> BlockPattern:
         corners = e.shape[1]
         return np.searchsorted(unique, (e[:, :, None] * count + e[:, None, :]).reshape(-1, corners * corners))
 
-    spring_slots, triangle_slots, hinge_slots = (slots(elements) for elements in element_sets)
+    spring_slots, triangle_slots, hinge_slots, stitch_slots = (slots(elements) for elements in element_sets)
     return BlockPattern(
         row_offset=row_offset,
         column=columns.astype(np.int32),
@@ -82,6 +86,7 @@ def block_pattern(model: Model) -> BlockPattern:
         spring_slot=spring_slots[:, [0, 1, 2, 3]],
         triangle_slot=triangle_slots,
         bend_slot=hinge_slots,
+        stitch_slot=stitch_slots,
         triangle_scratch=np.zeros((len(model.membrane_area), 3, 3, 3)),
         triangle_rows=np.zeros((len(model.membrane_area), 3, 2)),
     )

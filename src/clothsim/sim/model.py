@@ -20,6 +20,10 @@ from clothsim.sim.forces import Force, pack_forces
 from clothsim.sim.handles import Handle
 from clothsim.sim.material import Material
 
+# A stitch is this many times stiffer than the cloth's stiffest in-plane term: under a tension T [N/m] across a
+# seam of stitch spacing h the solve leaves it open by T h / k, a tenth of what one edge of cloth stretches
+STITCH_STIFFNESS_RATIO = 10.0
+
 
 @dataclass(frozen=True)
 class Model:
@@ -87,6 +91,8 @@ class Model:
         stitches: Particle pairs pulled together and held (``clothsim.sim.stitches``), shape (S, 2), int32.
         stitch_gap: Their distances at rest [m], shape (S,).
         stitch_sewing: The time over which each is pulled closed [s], shape (S,).
+        stitch_stiffness: Spring constant of a stitch inside implicit solves [N/m]: ``STITCH_STIFFNESS_RATIO``
+            times the cloth's stiffest in-plane term (a spring's constant, or the membrane's largest modulus).
         vertex_class: The least particle stitched to each particle, itself included, shape (particle_count,), int32:
             self-collision takes stitched particles for one vertex.
         mean_edge_length: Mean rest edge length [m].
@@ -160,6 +166,7 @@ class Model:
     stitches: IndexArray
     stitch_gap: FloatArray
     stitch_sewing: FloatArray
+    stitch_stiffness: float
     vertex_class: IndexArray
     mean_edge_length: float
     self_collision: bool
@@ -357,6 +364,8 @@ def build_model(
         stitches=frozen(stitch_pairs, np.int32).reshape(-1, 2),
         stitch_gap=frozen(np.linalg.norm(mesh.x[stitch_pairs[:, 1]] - mesh.x[stitch_pairs[:, 0]], axis=1), np.float64),
         stitch_sewing=frozen(sewing, np.float64),
+        stitch_stiffness=STITCH_STIFFNESS_RATIO * max(float(stiffness_all.max(initial=0.0)),
+                                                      float(np.abs(elastic["membrane_matrix"]).max())),
         vertex_class=frozen(_stitched_classes(stitch_pairs, count), np.int32),
         mean_edge_length=float(edge_length.mean()) if edge_length.size else 0.0,
         self_collision=bool(self_collision),

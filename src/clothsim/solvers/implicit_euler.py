@@ -16,6 +16,7 @@ from clothsim.sim.hessian import assemble, block_multiply, block_pattern, to_sci
 from clothsim.sim.model import Model
 from clothsim.sim.residual import DEFAULT_TOLERANCE, ConvergenceTally, check_convergence_settings, weight_norm
 from clothsim.sim.state import State, update_collider_poses
+from clothsim.sim.stitches import add_stitch_forces, add_stitch_hessian, stitch_energy
 
 
 # CG on the factors of an earlier Newton matrix (the same frame): at most REUSE_ITERATIONS (about a third of a
@@ -31,7 +32,8 @@ class SolverImplicitEuler:
 
     Per step: ``(1 + c dt) M (x' - x) / dt^2 - M v / dt = f_elastic(x') + f_ext + M g``, i.e. x' minimises
     the incremental potential ``Phi(y) = |y - x_hat|^2_M' / (2 dt^2) + E(y)`` with ``M' = (1 + c dt) M``
-    and ``x_hat = x + (dt v + dt^2 (g + f_ext / m)) / (1 + c dt)`` (Martin et al. 2011, "Example-based
+    and ``x_hat = x + (dt v + dt^2 (g + f_ext / m)) / (1 + c dt)``, E the elastic energy and the stitches' springs
+    (``clothsim.sim.stitches``) at the step's end (Martin et al. 2011, "Example-based
     elastic materials"; Gast et al. 2015, "Optimization integrator for large time steps"). Newton
     iterations solve ``(M' / dt^2 + H) dx = -grad Phi`` by block-Jacobi preconditioned conjugate
     gradients over the 3 x 3 block sparse Hessian H (``clothsim.sim.hessian``: every term projected to
@@ -91,17 +93,21 @@ class SolverImplicitEuler:
         inertial_prediction(state_in.x, state_in.v, x_hat, x, model.inv_mass, model.gravity, model.triangles,
                             model.vertex_triangle_offset, model.vertex_triangle, model.force_kind, model.force_params,
                             model.force_gusts, model.damping, state_in.t, dt)  # fmt: skip
-        scale = work["weight"]
-        potential = self._potential(model, x, x_hat, inertia)
+        scale, t = work["weight"], state_out.t
+        potential = self._potential(model, x, x_hat, inertia, t)
         cap = self.iterations or self.max_iterations
         for newton in range(cap + 1):
             elastic_forces(model, x, work["force"])
+            add_stitch_forces(x, model.stitches, model.stitch_gap, model.stitch_sewing, t, model.stitch_stiffness,
+                              work["force"])  # fmt: skip
             _gradient(x, x_hat, inertia, work["force"], model.inv_mass, gradient)
             residual = np.linalg.norm(gradient) / scale  # = clothsim.sim.residual.potential_residual
             if newton == cap or (self.iterations is None and residual < self.tolerance):
                 break
             pattern = work["pattern"]
             assemble(model, pattern, x, work["values"])
+            add_stitch_hessian(x, model.stitches, model.stitch_gap, model.stitch_sewing, t, model.stitch_stiffness,
+                               pattern.stitch_slot, work["values"])  # fmt: skip
             _add_inertia(work["values"], pattern.diagonal, inertia)
             achieved = np.inf
             if work["factors"] is not None:
@@ -122,7 +128,7 @@ class SolverImplicitEuler:
             while True:
                 np.multiply(direction, step_length, out=trial)
                 trial += x
-                candidate = self._potential(model, trial, x_hat, inertia)
+                candidate = self._potential(model, trial, x_hat, inertia, t)
                 if candidate <= potential + 1e-4 * step_length * slope or step_length < 1e-4:
                     break
                 step_length *= 0.5
@@ -188,8 +194,10 @@ class SolverImplicitEuler:
         return []
 
     @staticmethod
-    def _potential(model: Model, y: np.ndarray, x_hat: np.ndarray, inertia: np.ndarray) -> float:
-        return _inertial_energy(y, x_hat, inertia) + elastic_energy(model, y)
+    def _potential(model: Model, y: np.ndarray, x_hat: np.ndarray, inertia: np.ndarray, t: float) -> float:
+        """Phi(y) at the step's end time t [s], the stitches' springs included."""
+        stitches = stitch_energy(y, model.stitches, model.stitch_gap, model.stitch_sewing, t, model.stitch_stiffness)
+        return _inertial_energy(y, x_hat, inertia) + elastic_energy(model, y) + stitches
 
     def _workspace_for(self, model: Model) -> dict:
         """Return the solver's arrays for ``model``, allocated on its first step."""
