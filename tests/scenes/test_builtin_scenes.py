@@ -152,7 +152,7 @@ CHECKS = {name: globals()[f"check_{name}"] for name in builtin_scenes() if f"che
 
 CONTACT_SCENES = {"torus_drop", "crumple", "napkin_ball"}  # measured frame by frame in tests/validation
 HANDLE_SCENES = {"pickup", "tablecloth"}  # tests/scenes/test_handle_scenes.py
-GARMENT_SCENES = {"skirt"}  # tests/scenes/test_garment.py
+GARMENT_SCENES = {"skirt", "dress"}  # tests/scenes/test_garment.py
 
 
 def test_every_builtin_scene_has_checks():

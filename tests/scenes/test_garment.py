@@ -197,3 +197,25 @@ def test_the_skirt_is_sewn_and_settles_on_the_hips():
     waist = frames[-1].x[:, 2].max()
     assert 0.95 < waist < 1.067 + 0.005  # fell from 1.3 m onto the hips, and rests on them
     assert frames[-1].x[:, 2].min() > 0.5  # the hem, 0.45 m below, not slid down
+
+
+def test_the_dress_is_sewn_on_the_walking_mannequin_and_stays_on():
+    """The built-in ``dress`` through its sewing (0.15 s), the mannequin standing (to 0.5 s) and the first 0.3 s of
+    its walk, every frame checked: no particle deeper than the cloth's thickness inside the body's 2 mm offset
+    (the exact distance to its triangles at the frame's time) and no collider edge through the cloth; the welded
+    skirt never through itself; from 0.15 s after the sewing time every seam pair within 1 mm. The skirt is tight
+    over the hips (0.84 m round where they are 0.93 m), so its waist stays up at the mannequin's waist (1.04 m up,
+    0.67 m round), not below their widest (0.92 m): before the stitches were springs in the solve it slid down
+    over them, 0.86 m up by 0.8 s."""
+    sim, frames = run_checked("dress", ["output.frames=24"], depth=0.003)
+    model = sim.model
+    weld = weld_of(model.triangles, model.vertex_class)
+    pairs = model.stitches
+    waist = model.x_rest[:, 2] > model.x_rest[:, 2].max() - 0.005
+    for frame in frames:
+        assert count_self_intersections(weld.points(frame.x), weld.faces) == 0, f"t = {frame.t}"
+        if frame.t >= 0.3 - 1e-9:
+            gap = np.linalg.norm(frame.x[pairs[:, 0]] - frame.x[pairs[:, 1]], axis=1)
+            assert gap.max() < 1e-3, f"t = {frame.t}: {np.sort(gap)[-4:]}"
+    assert frames[-1].t == pytest.approx(0.8)
+    assert frames[-1].x[waist, 2].min() > 1.0  # measured 1.024 m; the whole 3 s walk keeps it above 0.98 m
