@@ -183,3 +183,93 @@ def test_rigid_bodies_export_as_moving_meshes(body_run):
         done = subprocess.run([node, str(VALIDATOR), str(glb)], capture_output=True, text=True, check=True)
         report = json.loads(done.stdout)
         assert report["errors"] == 0 and report["warnings"] == 0, report["messages"][:5]
+
+
+@pytest.fixture(scope="module")
+def deforming_run(tmp_path_factory):
+    """A small sheet falling past a ball that grows from 0.1 m to 0.2 m in radius and moves 0.1 m along x over
+    0.1 s (a PC2 cache of two samples, 10 per second), 6 frames at 60 per second; and the ball's vertices at
+    each frame, linear between the samples."""
+    import trimesh
+
+    from clothsim.io.pointcache import PC2_MAGIC
+
+    out = tmp_path_factory.mktemp("deforming")
+    sphere = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
+    v, f = np.asarray(sphere.vertices), np.asarray(sphere.faces)
+    (out / "ball.obj").write_text("".join(f"v {a} {b} {c}\n" for a, b, c in v * 0.1)
+                                  + "".join(f"f {a} {b} {c}\n" for a, b, c in f + 1))  # fmt: skip
+    samples = np.stack([v * 0.1, v * 0.2 + (0.1, 0.0, 0.0)]).astype("<f4")
+    header = PC2_MAGIC + np.array([1, len(v)], "<i4").tobytes() + np.array([0, 1], "<f4").tobytes()
+    (out / "ball.pc2").write_bytes(header + np.array([2], "<i4").tobytes() + samples.tobytes())
+    (out / "scene.toml").write_text("""
+name = "ball"
+[cloth]
+resolution = [5, 5]
+size = [0.2, 0.2]
+center = [0.0, 0.5, 0.5]
+[[colliders]]
+type = "mesh"
+path = "ball.obj"
+animation = "ball.pc2"
+animation_fps = 10
+[output]
+fps = 60
+frames = 6
+formats = ["npz"]
+""")
+    run_scene(load_scene(str(out / "scene.toml")), out / "run")
+    share = np.minimum(np.arange(7) / 6.0, 1.0)[:, None, None]  # t / 0.1 s
+    expected = (1 - share) * samples[0].astype(np.float64) + share * samples[1].astype(np.float64)
+    return out / "run", load_animation(out / "run"), expected
+
+
+def test_a_deforming_collider_exports_its_shape_at_every_frame(deforming_run):
+    """USD time-samples its points, glTF morphs it (and passes the Khronos validator), Alembic writes a sample
+    per frame: each read back equal to the cache at that frame's time."""
+    import pygltflib
+    from alembic3d import Abc, AbcGeom
+    from pxr import Usd, UsdGeom
+
+    out, animation, expected = deforming_run
+    assert not animation.is_static[0]
+    (path,) = WRITERS["usda"](out, animation)
+    stage = Usd.Stage.Open(str(path))
+    ball = UsdGeom.Mesh(stage.GetPrimAtPath("/World/Colliders/mesh_0"))
+    for frame in (0, 3, 6):
+        np.testing.assert_allclose(np.array(ball.GetPointsAttr().Get(frame)), expected[frame], atol=1e-6)
+        np.testing.assert_allclose(np.array(ball.ComputeLocalToWorldTransform(frame)), np.eye(4), atol=1e-12)
+
+    (glb,) = WRITERS["glb"](out, animation)
+    gltf = pygltflib.GLTF2().load(str(glb))
+    blob = gltf.binary_blob()
+
+    def read(index):
+        accessor = gltf.accessors[index]
+        view = gltf.bufferViews[accessor.bufferView]
+        width = {"SCALAR": 1, "VEC3": 3}[accessor.type]
+        data = np.frombuffer(blob, np.float32, accessor.count * width, view.byteOffset + (accessor.byteOffset or 0))
+        return data.reshape(accessor.count, width) if width > 1 else data
+
+    node = next(k for k, n in enumerate(gltf.nodes) if n.name == "mesh_0")
+    primitive = gltf.meshes[gltf.nodes[node].mesh].primitives[0]
+    base = read(primitive.attributes.POSITION)
+    y_up = expected @ AXES_Y_UP.T
+    np.testing.assert_allclose(base, y_up[0], atol=1e-6)
+    for frame in (3, 6):
+        np.testing.assert_allclose(base + read(primitive.targets[frame - 1]["POSITION"]), y_up[frame], atol=1e-6)
+    channel = next(c for c in gltf.animations[0].channels if c.target.node == node and c.target.path == "weights")
+    weights = read(gltf.animations[0].samplers[channel.sampler].output).reshape(7, 6)
+    np.testing.assert_array_equal(weights, np.eye(7)[:, 1:])  # frame k shows target k - 1 alone
+    node_js = shutil.which("node")
+    if node_js is not None and (VALIDATOR.parent / "node_modules" / "gltf-validator").exists():
+        done = subprocess.run([node_js, str(VALIDATOR), str(glb)], capture_output=True, text=True, check=True)
+        report = json.loads(done.stdout)
+        assert report["errors"] == 0 and report["warnings"] == 0, report["messages"][:5]
+
+    (abc,) = WRITERS["abc"](out, animation)
+    schema = AbcGeom.IPolyMesh(Abc.IArchive(str(abc)).getTop(), "mesh_0").getSchema()
+    assert schema.getNumSamples() == 7
+    for frame in (0, 6):
+        positions = np.array([tuple(p) for p in schema.getValue(Abc.ISampleSelector(frame)).getPositions()])
+        np.testing.assert_allclose(positions, y_up[frame], atol=1e-6)

@@ -158,3 +158,27 @@ def test_a_tilted_plane_is_drawn_and_a_horizontal_one_is_the_floor():
     renderer = gl.Renderer(leaning, SIZE)
     assert [shape.name for shape, _ in renderer.colliders] == ["sphere_0", "plane_1"]
     renderer.release()
+
+
+@needs_opengl
+def test_a_deforming_collider_is_drawn_as_it_is_at_each_frame():
+    """A ball beside the cloth that grows from 0.15 m to 0.3 m in radius between the two frames: a point 0.25 m
+    above its centre shows the floor-lit background at frame 0 and the collider's grey-blue at frame 1."""
+    import trimesh
+
+    from clothsim.geometry.colliders import ColliderDeformingMesh
+
+    sphere = trimesh.creation.icosphere(subdivisions=3, radius=1.0)
+    v = np.asarray(sphere.vertices)
+    ball = ColliderDeformingMesh(triangles=np.asarray(sphere.faces, np.int32), times=np.array([0.0, 0.1]),
+                                 samples=np.stack([0.15 * v, 0.3 * v]), translate=(1.0, 0.0, 0.3))  # fmt: skip
+    still = still_scene()
+    shapes = shapes_of((ball, ColliderPlane()), ["mesh", "plane"], times=still.trajectory.t)
+    animation = dataclasses.replace(still, colliders=shapes)
+    renderer = gl.Renderer(animation, SIZE, gl.frame_points(gl.scene_points(animation), elevation=10.0, aspect=4 / 3))
+    row, column = pixel_of(renderer, np.array([1.0, 0.0, 0.3 + 0.25]))
+    small, large = (renderer.render(frame)[row - 1 : row + 2, column - 1 : column + 2].reshape(-1, 3).mean(axis=0)
+                    for frame in (0, 1))  # fmt: skip
+    renderer.release()
+    assert large[2] > large[0] + 5  # the ball's grey-blue
+    assert np.abs(small - large).max() > 10  # and not yet at frame 0

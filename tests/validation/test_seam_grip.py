@@ -11,7 +11,6 @@ down at about 1 m/s: the seam was open while the solve ran, so the band relaxed 
 
 import tomllib
 
-import numpy as np
 import pytest
 
 from clothsim.io.scene import validate_scene

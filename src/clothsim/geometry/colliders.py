@@ -303,8 +303,19 @@ class ColliderDeformingMesh(ColliderBase):
         return np.zeros((0, FEATURE_WIDTH))
 
     def surface(self) -> tuple[np.ndarray, np.ndarray]:
-        """The mesh as it is at t = 0 (previews and exports do not follow its deformation yet)."""
+        """The mesh as it is at t = 0; ``vertices_at`` follows its deformation."""
         return self.samples[0], self.triangles
+
+    def vertices_at(self, times: FloatArray) -> FloatArray:
+        """Return its vertices in its own frame [m] at each of ``times`` [s], shape (len(times), V, 3): the samples
+        interpolated as contact sees them (``clothsim.geometry.motion.place_vertices``)."""
+        identity = np.zeros(POSE_WIDTH)
+        identity[3:12] = np.eye(3).ravel()
+        samples, sample_times = np.asarray(self.samples, dtype=np.float64), np.asarray(self.times, dtype=np.float64)
+        out = np.empty((len(times), samples.shape[1], 3))
+        for k, t in enumerate(times):
+            place_vertices(sample_times, samples, float(t), identity, out[k])
+        return out
 
     def signed_distance(self, x: Vec3Array, t: float = 0.0) -> tuple[FloatArray, Vec3Array]:
         """Return ``(phi (N,) [m], normal (N, 3))`` at world points ``x`` [m] to the mesh as it is at ``t`` [s]: exact,

@@ -1,6 +1,6 @@
 """glTF 2.0 binary (.glb): the cloth as one mesh animated by morph targets (one per frame, weights
-keyed per frame), normals and UVs; colliders as meshes with (animated) node transforms. glTF is Y up:
-positions go (x, y, z) -> (x, z, -y)."""
+keyed per frame), normals and UVs; colliders as meshes with (animated) node transforms, a deforming mesh
+morphing as the cloth does. glTF is Y up: positions go (x, y, z) -> (x, z, -y)."""
 
 from pathlib import Path
 
@@ -69,17 +69,9 @@ def write_glb(out_dir: str | Path, animation: Animation) -> list[Path]:
     x = points[:, weld.point_of]
     normals = np.array([vertex_normals(frame, weld.faces)[weld.point_of] for frame in points])
     indices = binary.add(trajectory.triangles.astype(np.uint32).ravel(), "SCALAR", target=ELEMENT_ARRAY_BUFFER)
-    base = {
-        "POSITION": binary.add(x[0].astype(np.float32), "VEC3", target=ARRAY_BUFFER, bounds=True),
-        "NORMAL": binary.add(normals[0].astype(np.float32), "VEC3", target=ARRAY_BUFFER),
-        "TEXCOORD_0": binary.add(np.column_stack([trajectory.uv[:, 0], 1.0 - trajectory.uv[:, 1]]).astype(np.float32),
-                                 "VEC2", target=ARRAY_BUFFER),
-    }  # fmt: skip
-    targets = [
-        {"POSITION": binary.add((x[k] - x[0]).astype(np.float32), "VEC3", target=ARRAY_BUFFER, bounds=True),
-         "NORMAL": binary.add((normals[k] - normals[0]).astype(np.float32), "VEC3", target=ARRAY_BUFFER)}
-        for k in range(1, len(x))
-    ]  # fmt: skip
+    base, targets = _morph_targets(binary, x, normals)
+    base["TEXCOORD_0"] = binary.add(np.column_stack([trajectory.uv[:, 0], 1.0 - trajectory.uv[:, 1]]).astype(
+        np.float32), "VEC2", target=ARRAY_BUFFER)  # fmt: skip
     primitive = pygltflib.Primitive(
         attributes=pygltflib.Attributes(**base), indices=indices, targets=targets or None, material=0
     )
@@ -95,37 +87,32 @@ def write_glb(out_dir: str | Path, animation: Animation) -> list[Path]:
     gltf.meshes.append(pygltflib.Mesh(name="cloth", primitives=[primitive], weights=[0.0] * len(targets) or None))
     gltf.nodes.append(pygltflib.Node(name="cloth", mesh=0))
     gltf.scenes[0].nodes.append(0)
-    if targets:
-        weights = np.zeros((len(x), len(targets)), dtype=np.float32)
-        weights[np.arange(1, len(x)), np.arange(len(targets))] = 1.0  # frame k shows target k - 1 alone
-        samplers.append(pygltflib.AnimationSampler(input=times, output=binary.add(weights.ravel(), "SCALAR"),
-                                                   interpolation="LINEAR"))  # fmt: skip
-        channels.append(
-            pygltflib.AnimationChannel(sampler=0, target=pygltflib.AnimationChannelTarget(node=0, path="weights"))
-        )
+    _key_targets(pygltflib, binary, times, 0, len(targets), samplers, channels)
 
     # the colliders
     gltf.materials.append(pygltflib.Material(name="collider", pbrMetallicRoughness=pygltflib.PbrMetallicRoughness(
         baseColorFactor=[0.7, 0.72, 0.75, 1.0], metallicFactor=0.0, roughnessFactor=0.6)))  # fmt: skip
     for shape, static in zip(animation.colliders, animation.is_static):
-        vertices = (shape.vertices @ AXES_Y_UP.T).astype(np.float32)
-        attributes = pygltflib.Attributes(
-            POSITION=binary.add(vertices, "VEC3", target=ARRAY_BUFFER, bounds=True),
-            NORMAL=binary.add(_shape_normals(vertices, shape.triangles), "VEC3", target=ARRAY_BUFFER),
-        )
+        # a deforming mesh morphs like the cloth, frame by frame in its own frame
+        count = trajectory.frame_count + 1 if animation.is_deforming(shape) else 1
+        vertices = np.array([animation.shape_vertices(shape, k) @ AXES_Y_UP.T for k in range(count)])
+        normals = np.array([vertex_normals(v, shape.triangles) for v in vertices])
+        base, targets = _morph_targets(binary, vertices, normals)
         mesh_index = len(gltf.meshes)
         gltf.meshes.append(
             pygltflib.Mesh(
                 name=shape.name,
                 primitives=[
                     pygltflib.Primitive(
-                        attributes=attributes,
+                        attributes=pygltflib.Attributes(**base),
                         material=1,
                         indices=binary.add(
                             shape.triangles.astype(np.uint32).ravel(), "SCALAR", target=ELEMENT_ARRAY_BUFFER
                         ),
+                        targets=targets or None,
                     )
                 ],
+                weights=[0.0] * len(targets) or None,
             )
         )
         center = animation.shape_x(shape) @ AXES_Y_UP.T
@@ -134,6 +121,7 @@ def write_glb(out_dir: str | Path, animation: Animation) -> list[Path]:
         gltf.nodes.append(pygltflib.Node(name=shape.name, mesh=mesh_index, translation=center[0].tolist(),
                                          rotation=rotation[0].tolist()))  # fmt: skip
         gltf.scenes[0].nodes.append(node)
+        _key_targets(pygltflib, binary, times, node, len(targets), samplers, channels)
         if not static:
             for path, values, kind in (
                 ("translation", center.astype(np.float32), "VEC3"),
@@ -159,5 +147,30 @@ def write_glb(out_dir: str | Path, animation: Animation) -> list[Path]:
     return [path]
 
 
-def _shape_normals(vertices: np.ndarray, triangles: np.ndarray) -> np.ndarray:
-    return vertex_normals(vertices.astype(np.float64), triangles).astype(np.float32)
+def _morph_targets(binary: _Binary, positions: np.ndarray, normals: np.ndarray) -> tuple[dict, list[dict]]:
+    """Frame 0 of ``positions`` and ``normals`` (F, V, 3) as a primitive's attributes, every later frame as a morph
+    target (its difference from frame 0): ``(attributes, targets)``."""
+    base = {"POSITION": binary.add(positions[0].astype(np.float32), "VEC3", target=ARRAY_BUFFER, bounds=True),
+            "NORMAL": binary.add(normals[0].astype(np.float32), "VEC3", target=ARRAY_BUFFER)}  # fmt: skip
+    targets = [
+        {"POSITION": binary.add((positions[k] - positions[0]).astype(np.float32), "VEC3", target=ARRAY_BUFFER,
+                                bounds=True),
+         "NORMAL": binary.add((normals[k] - normals[0]).astype(np.float32), "VEC3", target=ARRAY_BUFFER)}
+        for k in range(1, len(positions))
+    ]  # fmt: skip
+    return base, targets
+
+
+def _key_targets(pygltflib, binary: _Binary, times: int, node: int, count: int, samplers: list, channels: list) -> None:
+    """Key a node's ``count`` morph targets so that frame k shows target k - 1 alone (nothing when count is 0)."""
+    if not count:
+        return
+    weights = np.zeros((count + 1, count), dtype=np.float32)
+    weights[np.arange(1, count + 1), np.arange(count)] = 1.0
+    samplers.append(pygltflib.AnimationSampler(input=times, output=binary.add(weights.ravel(), "SCALAR"),
+                                               interpolation="LINEAR"))  # fmt: skip
+    channels.append(
+        pygltflib.AnimationChannel(
+            sampler=len(samplers) - 1, target=pygltflib.AnimationChannelTarget(node=node, path="weights")
+        )
+    )

@@ -1,5 +1,5 @@
 """USD: the cloth as a UsdGeom.Mesh with time-sampled points and normals, colliders as meshes with
-(animated) transforms. Z up, metres, time codes = frames."""
+(animated) transforms, a deforming mesh's points time-sampled too. Z up, metres, time codes = frames."""
 
 import os
 from pathlib import Path
@@ -59,7 +59,10 @@ def write_usd(out_dir: str | Path, animation: Animation, *, suffix: str = ".usdc
     for shape, static in zip(animation.colliders, animation.is_static):
         mesh = UsdGeom.Mesh.Define(stage, f"/World/Colliders/{shape.name}")
         mesh.CreateSubdivisionSchemeAttr(UsdGeom.Tokens.none)
-        mesh.CreatePointsAttr(Vt.Vec3fArray.FromNumpy(shape.vertices.astype(np.float32)))
+        points = mesh.CreatePointsAttr(Vt.Vec3fArray.FromNumpy(shape.vertices.astype(np.float32)))
+        if animation.is_deforming(shape):  # a deforming mesh: its points time-sampled, in its own frame
+            for frame in range(trajectory.frame_count + 1):
+                points.Set(Vt.Vec3fArray.FromNumpy(shape.frames[frame].astype(np.float32)), frame)
         mesh.CreateFaceVertexCountsAttr(Vt.IntArray([3] * len(shape.triangles)))
         mesh.CreateFaceVertexIndicesAttr(Vt.IntArray(shape.triangles.astype(int).ravel().tolist()))
         translate = mesh.AddTranslateOp(UsdGeom.XformOp.PrecisionDouble)

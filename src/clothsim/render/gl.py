@@ -168,7 +168,7 @@ class Renderer:
         self.cloth_triangles = animation.trajectory.triangles
         self.cloth = self._mesh(animation.trajectory.x[0], self.cloth_triangles, dynamic=True)
         self.colliders = [
-            (shape, self._mesh(shape.vertices, shape.triangles))
+            (shape, self._mesh(shape.vertices, shape.triangles, dynamic=animation.is_deforming(shape)))
             for shape in animation.colliders
             if not is_floor(animation, shape)
         ]
@@ -214,6 +214,9 @@ class Renderer:
         vbo.write(np.hstack([x, vertex_normals(x, self.cloth_triangles)]).astype("f4").tobytes())
         draws = [(self.cloth, np.eye(4), FRONT, BACK, 0.0), (self.floor, np.eye(4), FLOOR, FLOOR, 0.25)]
         for shape, mesh in self.colliders:
+            if self.animation.is_deforming(shape):
+                vertices = self.animation.shape_vertices(shape, frame)
+                mesh[0].write(np.hstack([vertices, vertex_normals(vertices, shape.triangles)]).astype("f4").tobytes())
             model = _model_matrix(self.animation.shape_x(shape)[frame], self.animation.shape_q(shape)[frame])
             draws.append((mesh, model, COLLIDER, COLLIDER, 0.0))
 

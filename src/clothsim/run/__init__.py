@@ -126,7 +126,7 @@ def run_scene(
     trajectory = recording.save(out)
     if status == "completed":
         shapes = shapes_of(model.colliders, [c.type for c in scene.colliders], model.bodies,
-                           [b.type for b in scene.bodies])  # fmt: skip
+                           [b.type for b in scene.bodies], times=trajectory.t)  # fmt: skip
         animation = Animation(name=scene.name, trajectory=trajectory, fps=scene.output.fps, colliders=shapes)
         for name in formats:
             if name in WRITERS:

@@ -34,7 +34,7 @@ def load_animation(run_dir: str | Path) -> Animation:
         raise SceneError(f"{path}: not a clothsim trajectory: {error}") from None
     scene = validate_scene(tomllib.loads(trajectory.scene), label=f"{path} (its scene)")
     shapes = shapes_of(colliders_from_scene(scene), [c.type for c in scene.colliders], bodies_from_scene(scene),
-                       [b.type for b in scene.bodies])  # fmt: skip
+                       [b.type for b in scene.bodies], times=trajectory.t)  # fmt: skip
     return Animation(name=scene.name, trajectory=trajectory, fps=scene.output.fps, colliders=shapes)
 
 

@@ -4,7 +4,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from clothsim.geometry.colliders import ColliderBase
+from clothsim.geometry.colliders import ColliderBase, ColliderDeformingMesh
 from clothsim.geometry.weld import Weld, weld
 from clothsim.sim.bodies import BodyBase
 
@@ -62,6 +62,8 @@ class ColliderShape:
         triangles: Counter-clockwise seen from outside, shape (T, 3), int32.
         index: Column of ``colliders_x`` and ``colliders_q`` (or of ``bodies_x`` and ``bodies_q``) in the trajectory.
         body: Whether the shape is a rigid body.
+        frames: A deforming mesh's vertices in its frame [m] at each state of the trajectory, shape (frames + 1, V, 3);
+            None for a rigid shape, whose vertices are ``vertices`` throughout.
     """
 
     name: str
@@ -69,6 +71,7 @@ class ColliderShape:
     triangles: np.ndarray
     index: int
     body: bool = False
+    frames: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -97,14 +100,24 @@ class Animation:
 
     @property
     def is_static(self) -> list[bool]:
-        """Per shape: True when it never moves during the run."""
+        """Per shape: True when it neither moves nor deforms during the run."""
         return [
             bool(
                 np.ptp(self.shape_x(c), axis=0).max(initial=0.0) == 0.0
                 and np.ptp(self.shape_q(c), axis=0).max(initial=0.0) == 0.0
+                and not self.is_deforming(c)
             )
             for c in self.colliders
         ]
+
+    @staticmethod
+    def is_deforming(shape: ColliderShape) -> bool:
+        """Whether the shape's vertices move in its own frame during the run."""
+        return shape.frames is not None and np.ptp(shape.frames, axis=0).max(initial=0.0) > 0.0
+
+    def shape_vertices(self, shape: ColliderShape, frame: int) -> np.ndarray:
+        """Return the shape's vertices in its own frame at ``frame`` [m], shape (V, 3)."""
+        return shape.vertices if shape.frames is None else shape.frames[frame]
 
     def collider_world(self, shape: ColliderShape, frame: int) -> np.ndarray:
         """Return the shape's vertices in the world at ``frame`` [m], shape (V, 3)."""
@@ -112,18 +125,26 @@ class Animation:
 
         w, x, y, z = self.shape_q(shape)[frame]
         rotation = Rotation.from_quat([x, y, z, w]).as_matrix()
-        return shape.vertices @ rotation.T + self.shape_x(shape)[frame]
+        return self.shape_vertices(shape, frame) @ rotation.T + self.shape_x(shape)[frame]
 
 
 def shapes_of(
-    colliders: tuple[ColliderBase, ...], kinds: list[str], bodies: tuple[BodyBase, ...] = (), body_kinds: list[str] = ()
+    colliders: tuple[ColliderBase, ...],
+    kinds: list[str],
+    bodies: tuple[BodyBase, ...] = (),
+    body_kinds: list[str] = (),
+    *,
+    times: np.ndarray | None = None,
 ) -> tuple[ColliderShape, ...]:
-    """Return the surfaces of a scene's colliders, named ``<type>_<k>``, then of its bodies, ``body_<type>_<k>``."""
+    """Return the surfaces of a scene's colliders, named ``<type>_<k>``, then of its bodies, ``body_<type>_<k>``; a
+    deforming mesh's with its vertices at each of the trajectory's ``times`` [s]."""
     shapes = []
     for k, (collider, kind) in enumerate(zip(colliders, kinds)):
         vertices, triangles = collider.surface()
+        deforming = isinstance(collider, ColliderDeformingMesh)
+        frames = collider.vertices_at(np.zeros(1) if times is None else times) if deforming else None
         shapes.append(ColliderShape(name=f"{kind}_{k}", vertices=np.asarray(vertices, float),
-                                    triangles=np.asarray(triangles, np.int32), index=k))  # fmt: skip
+                                    triangles=np.asarray(triangles, np.int32), index=k, frames=frames))  # fmt: skip
     for k, (body, kind) in enumerate(zip(bodies, body_kinds)):
         vertices, triangles = body.surface()
         shapes.append(ColliderShape(name=f"body_{kind}_{k}", vertices=np.asarray(vertices, float),

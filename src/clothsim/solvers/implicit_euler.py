@@ -18,7 +18,6 @@ from clothsim.sim.residual import DEFAULT_TOLERANCE, ConvergenceTally, check_con
 from clothsim.sim.state import State, update_collider_poses
 from clothsim.sim.stitches import add_stitch_forces, add_stitch_hessian, stitch_energy
 
-
 # CG on the factors of an earlier Newton matrix (the same frame): at most REUSE_ITERATIONS (about a third of a
 # factorisation's cost at 32 x 32) to REUSE_TOLERANCE, which leaves the Newton iterations of the cotton drape
 # as they were with exact solves (NOTES.md section 10)
