@@ -2,7 +2,7 @@
 
 Each scene runs in full (``run_scene``, the default solver, automatic steps); run.json gives steps/s, simulated
 seconds per wall second and the collision share. For ``dress`` every frame is then checked as the issue asks: the
-seam pairs' largest gap from 0.1 s after the sewing time, the deepest particle inside the walking body's offset
+time from which every seam pair stays within 1 mm, the deepest particle inside the walking body's offset
 (the exact distance to its triangles at the frame's time), self-intersections of the welded skirt, and the
 waist's lowest height against the hips' widest (0.92 m). Run: ``.venv/bin/python benchmarks/garments.py
 [--frames N] [--edge-length M]``.
@@ -37,15 +37,15 @@ def check_dress(overrides: list[str], folder: Path) -> dict:
     welded = weld(model.triangles, model.vertex_class)
     waist = model.x_rest[:, 2] > model.x_rest[:, 2].max() - 0.005
     body = model.colliders[0]
-    sewn = model.stitch_sewing.max() + 0.1
-    widest, deepest, crossings = 0.0, 0.0, 0
+    sewn, closed, deepest, crossings = model.stitch_sewing.max(), None, 0.0, 0
     for t, x in zip(trajectory.t, trajectory.x.astype(np.float64)):
-        if t >= sewn - 1e-9:
-            widest = max(widest, float(np.linalg.norm(x[model.stitches[:, 0]] - x[model.stitches[:, 1]], axis=1).max()))
+        widest = float(np.linalg.norm(x[model.stitches[:, 0]] - x[model.stitches[:, 1]], axis=1).max())
+        closed = None if widest >= 1e-3 else (t if closed is None else closed)
         phi, _ = body.signed_distance(x, t=float(t))
         deepest = max(deepest, body.thickness - float(phi.min()))
         crossings = max(crossings, count_self_intersections(welded.points(x), welded.faces))
-    return {"seam gap [mm]": 1e3 * widest, "deepest in offset [mm]": 1e3 * deepest, "self-intersections": crossings,
+    return {"sewing time [s]": float(sewn), "every seam pair within 1 mm from [s]": closed,
+            "deepest in offset [mm]": 1e3 * deepest, "self-intersections": crossings,
             "waist lowest [m]": float(trajectory.x[:, waist, 2].min(axis=1).min()),
             "waist at the end [m]": float(trajectory.x[-1, waist, 2].mean())}  # fmt: skip
 
@@ -55,8 +55,11 @@ def main() -> None:
     parser.add_argument("--frames", type=int, default=None, help="frames of each scene (default: as shipped)")
     parser.add_argument("--edge-length", type=float, default=None, help="cloth.edge_length [m] (default: shipped)")
     args = parser.parse_args()
-    overrides = [*([f"output.frames={args.frames}"] if args.frames else []),
-                 *([f"cloth.edge_length={args.edge_length}"] if args.edge_length else []), "output.formats=['npz']"]
+    overrides = [
+        *([f"output.frames={args.frames}"] if args.frames else []),
+        *([f"cloth.edge_length={args.edge_length}"] if args.edge_length else []),
+        "output.formats=['npz']",
+    ]
     with tempfile.TemporaryDirectory() as folder:
         for name in ("skirt", "dress"):
             r = run(name, overrides, Path(folder))
