@@ -65,3 +65,38 @@ def stable_frames(model: Model, solver_name: str, count: int, frame_dt: float, l
     substeps = max(least, math.ceil(frame_dt / (STABILITY_MARGIN * solver.stable_time_step(model))))
     return list(simulate(model, initial_state(model), solver, frame_dt=frame_dt, substeps=substeps,
                          frame_count=count))  # fmt: skip
+
+
+def growing_ball_scene(folder):
+    """Write a scene in ``folder``: a small sheet falling past a ball that grows from 0.1 m to 0.2 m in radius and
+    moves 0.1 m along x over 0.1 s (a PC2 cache of two samples, 10 per second), 6 frames at 60 per second. Return
+    the scene's path and the ball's vertices at each frame [m], linear between the samples, shape (7, V, 3)."""
+    import trimesh
+
+    from clothsim.io.pointcache import PC2_MAGIC
+
+    sphere = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
+    v, f = np.asarray(sphere.vertices), np.asarray(sphere.faces)
+    (folder / "ball.obj").write_text("".join(f"v {a} {b} {c}\n" for a, b, c in v * 0.1)
+                                     + "".join(f"f {a} {b} {c}\n" for a, b, c in f + 1))  # fmt: skip
+    samples = np.stack([v * 0.1, v * 0.2 + (0.1, 0.0, 0.0)]).astype("<f4")
+    header = PC2_MAGIC + np.array([1, len(v)], "<i4").tobytes() + np.array([0, 1], "<f4").tobytes()
+    (folder / "ball.pc2").write_bytes(header + np.array([2], "<i4").tobytes() + samples.tobytes())
+    (folder / "scene.toml").write_text("""
+name = "ball"
+[cloth]
+resolution = [5, 5]
+size = [0.2, 0.2]
+center = [0.0, 0.5, 0.5]
+[[colliders]]
+type = "mesh"
+path = "ball.obj"
+animation = "ball.pc2"
+animation_fps = 10
+[output]
+fps = 60
+frames = 6
+formats = ["npz"]
+""")
+    share = np.minimum(np.arange(7) / 6.0, 1.0)[:, None, None]  # t / 0.1 s
+    return folder / "scene.toml", (1 - share) * samples[0].astype(np.float64) + share * samples[1].astype(np.float64)

@@ -13,6 +13,7 @@ from clothsim.io.pointcache import read_mdd, read_pc2
 from clothsim.io.scene import load_scene
 from clothsim.io.writers import WRITERS
 from clothsim.run import load_animation, run_scene
+from tests.builders import growing_ball_scene
 
 VALIDATOR = Path(__file__).parents[1] / "js" / "validate_gltf.js"
 
@@ -187,41 +188,11 @@ def test_rigid_bodies_export_as_moving_meshes(body_run):
 
 @pytest.fixture(scope="module")
 def deforming_run(tmp_path_factory):
-    """A small sheet falling past a ball that grows from 0.1 m to 0.2 m in radius and moves 0.1 m along x over
-    0.1 s (a PC2 cache of two samples, 10 per second), 6 frames at 60 per second; and the ball's vertices at
-    each frame, linear between the samples."""
-    import trimesh
-
-    from clothsim.io.pointcache import PC2_MAGIC
-
-    out = tmp_path_factory.mktemp("deforming")
-    sphere = trimesh.creation.icosphere(subdivisions=2, radius=1.0)
-    v, f = np.asarray(sphere.vertices), np.asarray(sphere.faces)
-    (out / "ball.obj").write_text("".join(f"v {a} {b} {c}\n" for a, b, c in v * 0.1)
-                                  + "".join(f"f {a} {b} {c}\n" for a, b, c in f + 1))  # fmt: skip
-    samples = np.stack([v * 0.1, v * 0.2 + (0.1, 0.0, 0.0)]).astype("<f4")
-    header = PC2_MAGIC + np.array([1, len(v)], "<i4").tobytes() + np.array([0, 1], "<f4").tobytes()
-    (out / "ball.pc2").write_bytes(header + np.array([2], "<i4").tobytes() + samples.tobytes())
-    (out / "scene.toml").write_text("""
-name = "ball"
-[cloth]
-resolution = [5, 5]
-size = [0.2, 0.2]
-center = [0.0, 0.5, 0.5]
-[[colliders]]
-type = "mesh"
-path = "ball.obj"
-animation = "ball.pc2"
-animation_fps = 10
-[output]
-fps = 60
-frames = 6
-formats = ["npz"]
-""")
-    run_scene(load_scene(str(out / "scene.toml")), out / "run")
-    share = np.minimum(np.arange(7) / 6.0, 1.0)[:, None, None]  # t / 0.1 s
-    expected = (1 - share) * samples[0].astype(np.float64) + share * samples[1].astype(np.float64)
-    return out / "run", load_animation(out / "run"), expected
+    """A ball growing past a small falling sheet (``tests.builders.growing_ball_scene``), and its expected vertices."""
+    folder = tmp_path_factory.mktemp("deforming")
+    scene, expected = growing_ball_scene(folder)
+    run_scene(load_scene(str(scene)), folder / "run")
+    return folder / "run", load_animation(folder / "run"), expected
 
 
 def test_a_deforming_collider_exports_its_shape_at_every_frame(deforming_run):

@@ -252,3 +252,29 @@ def test_the_shipped_page_is_the_build_of_its_sources(tmp_path):
     shipped = Path(__file__).parents[2] / "src" / "clothsim" / "view" / "static"
     for name in ("viewer.js", "viewer.css"):
         assert (tmp_path / name).read_bytes() == (shipped / name).read_bytes(), f"{name} is stale: run make viewer"
+
+
+@browser_only
+def test_a_deforming_collider_is_shown_as_it_is_at_each_frame(tmp_path, browser):
+    """The growing ball of ``tests.builders.growing_ball_scene``: its vertices in the page at frames 0, 3 and 6 are
+    the cache's at those frames, served as ``shape0.bin``."""
+    from tests.builders import growing_ball_scene
+
+    scene, expected = growing_ball_scene(tmp_path)
+    run_scene(load_scene(str(scene)), tmp_path / "run")
+    served = ViewServer(Library([tmp_path / "run"]))
+    served.start()
+    opened = browser.new_page(viewport={"width": 800, "height": 600})
+    problems = []
+    opened.on("pageerror", lambda error: problems.append(str(error)))
+    try:
+        open_page(opened, served)
+        for frame in (0, 3, 6):
+            opened.evaluate(f"window.clothsim.setFrame({frame})")
+            shown = np.array(opened.evaluate("Array.from(window.clothsim.shapePositions(0, 0))")).reshape(-1, 3)
+            np.testing.assert_allclose(shown, expected[frame], atol=1e-6)
+    finally:
+        opened.close()
+        served.shutdown()
+        served.server_close()
+    assert problems == []

@@ -51,7 +51,7 @@ function uniqueEdges(triangles, vertexCount) {
 
 // One run on the stage: its cloth (two-sided, optionally coloured and wireframed) and its colliders and bodies.
 class RunView {
-  constructor(meta, frames, rest, triangles, colour) {
+  constructor(meta, frames, rest, triangles, colour, shapeFrames = []) {
     this.meta = meta;
     this.frames = frames;
     this.n = meta.vertexCount;
@@ -75,11 +75,11 @@ class RunView {
     this.restLength = new Float32Array(this.edges.length / 2);
     for (let e = 0; e < this.restLength.length; e++) this.restLength[e] = this.distance(rest, this.edges[2 * e], this.edges[2 * e + 1]);
     this.value = new Float32Array(this.n);
-    this.shapes = meta.shapes.map((shape) => this.addShape(shape));
+    this.shapes = meta.shapes.map((shape, k) => this.addShape(shape, shapeFrames[k]));
     this.frame = -1;
   }
 
-  addShape(shape) {
+  addShape(shape, frames) { // frames: a deforming collider's vertices at every frame, else undefined
     const geometry = new THREE.BufferGeometry();
     geometry.setAttribute('position', new THREE.BufferAttribute(Float32Array.from(shape.vertices), 3));
     geometry.setIndex(shape.triangles);
@@ -90,7 +90,7 @@ class RunView {
     const mesh = new THREE.Mesh(geometry, material);
     mesh.name = shape.name;
     this.group.add(mesh);
-    return { shape, mesh, floor };
+    return { shape, mesh, floor, frames };
   }
 
   distance(array, a, b) {
@@ -109,8 +109,15 @@ class RunView {
     this.position.needsUpdate = true;
     this.geometry.computeVertexNormals();
     this.geometry.computeBoundingSphere();
-    for (const { shape, mesh } of this.shapes) {
+    for (const { shape, mesh, frames } of this.shapes) {
       const j = shape.static ? 0 : frame;
+      if (frames) {
+        const size = shape.vertices.length;
+        mesh.geometry.attributes.position.array.set(frames.subarray(j * size, (j + 1) * size));
+        mesh.geometry.attributes.position.needsUpdate = true;
+        mesh.geometry.computeVertexNormals();
+        mesh.geometry.computeBoundingSphere();
+      }
       const [w, x, y, z] = shape.q[j];
       mesh.position.fromArray(shape.x[j]);
       mesh.quaternion.set(x, y, z, w);
@@ -416,7 +423,9 @@ async function loadRun(id, index) {
   const [meta, frames, rest, triangles] = await Promise.all([
     fetchJSON(`${base}/meta.json`), fetchArray(`${base}/positions.bin`, Float32Array),
     fetchArray(`${base}/rest.bin`, Float32Array), fetchArray(`${base}/triangles.bin`, Uint32Array)]);
-  return new RunView(meta, frames, rest, triangles, CLOTH_COLOURS[index % CLOTH_COLOURS.length]);
+  const shapeFrames = await Promise.all(meta.shapes.map((shape, k) =>
+    shape.deforming ? fetchArray(`${base}/shape${k}.bin`, Float32Array) : undefined));
+  return new RunView(meta, frames, rest, triangles, CLOTH_COLOURS[index % CLOTH_COLOURS.length], shapeFrames);
 }
 
 async function start() {
@@ -463,6 +472,7 @@ window.clothsim = {
   get frame() { return viewerOf().frame; },
   setFrame(k) { viewerOf().setFrame(k); return new Promise((resolve) => { viewerOf().onDrawn = resolve; viewerOf().draw(); }); },
   positions(run = 0) { return Float32Array.from(viewerOf().runs[run].position.array); },
+  shapePositions(run = 0, k = 0) { return Float32Array.from(viewerOf().runs[run].shapes[k].mesh.geometry.attributes.position.array); },
   colours(run = 0) { return Float32Array.from(viewerOf().runs[run].colour.array); },
   setColour(mode) { viewerOf().setColour(mode); $('colour').value = mode; },
 };

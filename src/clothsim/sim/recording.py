@@ -113,7 +113,7 @@ class Animation:
     @staticmethod
     def is_deforming(shape: ColliderShape) -> bool:
         """Whether the shape's vertices move in its own frame during the run."""
-        return shape.frames is not None and np.ptp(shape.frames, axis=0).max(initial=0.0) > 0.0
+        return shape.frames is not None and bool(np.ptp(shape.frames, axis=0).max(initial=0.0) > 0.0)
 
     def shape_vertices(self, shape: ColliderShape, frame: int) -> np.ndarray:
         """Return the shape's vertices in its own frame at ``frame`` [m], shape (V, 3)."""

@@ -34,10 +34,15 @@ class Run:
         return memoryview(self._x).cast("B")
 
     def array(self, name: str) -> memoryview | None:
-        """``positions``, ``rest`` (x_rest, float32) or ``triangles`` (uint32) as bytes; None for another name."""
+        """``positions``, ``rest`` (x_rest, float32), ``triangles`` (uint32) or ``shape<K>`` (deforming collider K's
+        vertices in its frame at every state, float32, (frames + 1, V, 3)) as bytes; None for another name."""
         trajectory = self.animation.trajectory
         if name == "positions":
             return self.positions()
+        shapes = self.animation.colliders
+        if name.startswith("shape") and name[5:].isdigit() and int(name[5:]) < len(shapes):
+            frames = shapes[int(name[5:])].frames
+            return None if frames is None else memoryview(np.ascontiguousarray(frames, dtype="<f4")).cast("B")
         if name == "rest":
             return memoryview(np.ascontiguousarray(trajectory.x_rest, dtype="<f4")).cast("B")
         if name == "triangles":
@@ -51,7 +56,7 @@ class Run:
         for shape, static in zip(animation.colliders, animation.is_static):
             x, q = animation.shape_x(shape), animation.shape_q(shape)
             shapes.append({
-                "name": shape.name, "body": shape.body, "static": static,
+                "name": shape.name, "body": shape.body, "static": static, "deforming": animation.is_deforming(shape),
                 "vertices": np.round(shape.vertices, 6).ravel().tolist(), "triangles": shape.triangles.ravel().tolist(),
                 "x": (x[:1] if static else x).tolist(), "q": (q[:1] if static else q).tolist(),
             })  # fmt: skip

@@ -4,7 +4,8 @@ Routes (GET and HEAD only; anything else, or any path outside them, is 404):
     /                              the page (static/index.html), and static/<name> for its other files
     /api/index.json                the runs and sweeps given on the command line
     /api/runs/<id>/meta.json       a run's counts, times, shapes and poses, and run.json's per-frame numbers
-    /api/runs/<id>/<array>.bin     positions (float32, frames + 1 x N x 3), rest (float32), triangles (uint32)
+    /api/runs/<id>/<array>.bin     positions (float32, frames + 1 x N x 3), rest (float32), triangles (uint32),
+                                  shape<K> (a deforming collider's vertices, float32, frames + 1 x V x 3)
     /runs/<id>/<file>              a plain file of the run's folder (preview.png, run.json, ...)
 """
 
