@@ -3,9 +3,9 @@
 Each scene runs in full (``run_scene``, the default solver, automatic steps); run.json gives steps/s, simulated
 seconds per wall second and the collision share. For ``dress`` every frame is then checked as the issue asks: the
 time from which every seam pair stays within 1 mm, the deepest particle inside the walking body's offset
-(the exact distance to its triangles at the frame's time), self-intersections of the welded skirt, and the
-waist's lowest height against the hips' widest (0.92 m). Run: ``.venv/bin/python benchmarks/garments.py
-[--frames N] [--edge-length M]``.
+(the exact distance to its triangles at the frame's time), the most of the body's edges crossing a cloth triangle
+at once, self-intersections of the welded skirt, and the waist's lowest height against the hips' widest (0.92 m).
+Run: ``.venv/bin/python benchmarks/garments.py [--frames N] [--edge-length M]``.
 """
 
 import argparse
@@ -15,7 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from clothsim.geometry.proximity import count_self_intersections
+from clothsim.geometry.proximity import count_segment_crossings, count_self_intersections
+from clothsim.geometry.topology import mesh_edges
 from clothsim.geometry.weld import weld
 from clothsim.io.scene import load_scene
 from clothsim.run import build_simulation, load_animation, run_scene
@@ -36,16 +37,19 @@ def check_dress(overrides: list[str], folder: Path) -> dict:
     model, trajectory = sim.model, load_animation(folder / "dress").trajectory
     welded = weld(model.triangles, model.vertex_class)
     waist = model.x_rest[:, 2] > model.x_rest[:, 2].max() - 0.005
-    body = model.colliders[0]
-    sewn, closed, deepest, crossings = model.stitch_sewing.max(), None, 0.0, 0
-    for t, x in zip(trajectory.t, trajectory.x.astype(np.float64)):
+    body = model.colliders[0]  # at the origin, unturned: its own frame is the world
+    edges = mesh_edges(body.triangles)
+    sewn, closed, deepest, crossings, cuts = model.stitch_sewing.max(), None, 0.0, 0, 0
+    for t, x, vertices in zip(trajectory.t, trajectory.x.astype(np.float64), body.vertices_at(trajectory.t)):
         widest = float(np.linalg.norm(x[model.stitches[:, 0]] - x[model.stitches[:, 1]], axis=1).max())
         closed = None if widest >= 1e-3 else (t if closed is None else closed)
         phi, _ = body.signed_distance(x, t=float(t))
         deepest = max(deepest, body.thickness - float(phi.min()))
         crossings = max(crossings, count_self_intersections(welded.points(x), welded.faces))
+        cuts = max(cuts, count_segment_crossings(x, model.triangles, vertices[edges[:, 0]], vertices[edges[:, 1]]))
     return {"sewing time [s]": float(sewn), "every seam pair within 1 mm from [s]": closed,
-            "deepest in offset [mm]": 1e3 * deepest, "self-intersections": crossings,
+            "deepest in offset [mm]": 1e3 * deepest, "body edges through the cloth": cuts,
+            "self-intersections": crossings,
             "waist lowest [m]": float(trajectory.x[:, waist, 2].min(axis=1).min()),
             "waist at the end [m]": float(trajectory.x[-1, waist, 2].mean())}  # fmt: skip
 

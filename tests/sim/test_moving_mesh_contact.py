@@ -1,22 +1,26 @@
 """Deforming mesh colliders: a pulsing sphere driven through a hanging sheet never has a cloth vertex inside it,
-checked after every step; a triangle swept through a particle in one step leaves it on its side."""
+and a coarse one never an edge through a cloth triangle, checked after every step; a triangle swept through a
+particle in one step leaves it on its side."""
 
 import numpy as np
 import pytest
 import trimesh
 
+from clothsim.geometry.proximity import count_segment_crossings
+from clothsim.geometry.swept_hash import hash_triangles
+from clothsim.geometry.topology import mesh_edges
 from clothsim.io.pointcache import PC2_MAGIC
 from clothsim.io.scene import load_scene
 from clothsim.run import build_simulation
-from clothsim.sim.moving_mesh_contact import hash_triangles, push_particles
+from clothsim.sim.moving_mesh_contact import push_particles
 
 FPS = 60
 RADIUS = 0.12  # m, at rest; it pulses by 30 % at 3 Hz
 SPEED = 2.0  # m/s, through the sheet
 
 
-def _sphere_scene(folder, *, frames=30, contact=True):
-    sphere = trimesh.creation.icosphere(subdivisions=3, radius=1.0)
+def _sphere_scene(folder, *, frames=30, contact=True, subdivisions=3):
+    sphere = trimesh.creation.icosphere(subdivisions=subdivisions, radius=1.0)
     v, f = np.asarray(sphere.vertices), np.asarray(sphere.faces)
     (folder / "ball.obj").write_text("".join(f"v {a} {b} {c}\n" for a, b, c in v * RADIUS)
                                      + "".join(f"f {a} {b} {c}\n" for a, b, c in f + 1))  # fmt: skip
@@ -84,6 +88,29 @@ def test_without_its_animation_the_same_mesh_stays_put_and_the_ball_would_pass_t
     sphere = _sphere_scene(tmp_path, contact=False)
     deepest, _ = _deepest(tmp_path, sphere, 30)
     assert deepest > 0.05  # the check above can fail: a static mesh leaves the moving ball's volume full of cloth
+
+
+def test_a_coarse_ball_moving_through_the_sheet_never_has_an_edge_through_a_cloth_triangle(tmp_path):
+    """An icosahedron (12.6 cm edges, the sheet's are 4 cm) pulsing and driven at 2 m/s through the hanging sheet:
+    its corners and edges would pass between the particles, which keep only off its faces. After every step no edge
+    of it meets a cloth triangle (an exact segment-triangle test); before the cloth's triangles were kept off its
+    convex edges, 8-20 did at once."""
+    _sphere_scene(tmp_path, subdivisions=0)
+    sim = build_simulation(load_scene(str(tmp_path / "scene.toml")))
+    (ball,) = sim.model.colliders
+    edges = mesh_edges(ball.triangles)
+    state, spare = sim.state.copy(), sim.state.copy()
+    crossings = []
+    for _ in range(24):
+        steps = sim.substeps(state)
+        for _ in range(steps):
+            sim.solver.step(sim.model, state, spare, sim.frame_dt / steps)
+            state, spare = spare, state
+            vertices = ball.vertices_at(np.array([state.t]))[0]
+            crossings.append(count_segment_crossings(state.x, sim.model.triangles, vertices[edges[:, 0]],
+                                                     vertices[edges[:, 1]]))  # fmt: skip
+    assert max(crossings) == 0, f"{sum(c > 0 for c in crossings)} of {len(crossings)} steps"
+    assert (state.x[:, 1] - sim.state.x[:, 1]).max() > 0.2  # the ball reached the sheet and carried it
 
 
 def _one_triangle(z0, z1):

@@ -8,6 +8,7 @@ from clothsim.sim.bodies import advance_bodies, body_poses, collide_bodies, coup
 from clothsim.sim.feature_contact import FeatureContactWorkspace, resolve_feature_contacts
 from clothsim.sim.model import Model
 from clothsim.sim.moving_mesh_contact import MovingMeshWorkspace, place_moving_meshes, resolve_moving_mesh_contacts
+from clothsim.sim.moving_mesh_edges import resolve_moving_mesh_edges
 from clothsim.sim.self_collision import SAFE_FRACTION, SEARCH_CAP, SelfCollisionWorkspace, resolve_self_collisions
 from clothsim.sim.state import State
 from clothsim.sim.stitches import pull_stitches
@@ -21,9 +22,12 @@ class CollisionPass:
     (``clothsim.sim.bodies``); the cloth's step is then resolved against the bodies, both ways (a particle a body
     pressed into a collider goes back to the collider's side, and the body gives way at the end); then its
     triangles against the colliders' edges (``clothsim.sim.feature_contact``); then its particles against
-    deforming meshes' moving triangles (``clothsim.sim.moving_mesh_contact``, again after self-collision: a
-    body wins over the cloth's own layers); then the cloth against itself
-    (``clothsim.sim.self_collision``), whose step bound must see every other move; last, a body gives way to the
+    deforming meshes' moving triangles and its triangles against their convex edges
+    (``clothsim.sim.moving_mesh_contact``, ``clothsim.sim.moving_mesh_edges``), and the stitches pulled again,
+    for a seam the body pushed open would spring shut in the next solve, then the edges cleared again (a sewn
+    pair moving as one); then the cloth against itself
+    (``clothsim.sim.self_collision``), whose step bound must see every other move, and once more the stitches
+    and the deforming meshes (a body wins over the cloth's own layers); last, a body gives way to the
     particles it left closer than half the thickness: those a collider held or the bound kept from following
     (``yield_bodies``).
 
@@ -56,9 +60,7 @@ class CollisionPass:
         """Advance the bodies of ``state_in`` by dt [s] into ``state_out`` and resolve every contact there."""
         start = time.perf_counter()
         if len(model.stitches):
-            pull_stitches(state_out.x, state_out.v, model.inv_mass, model.stitches, model.stitch_gap,
-                          model.stitch_sewing, state_out.t, dt, dynamic, model.collider_kind, model.collider_params,
-                          model.collider_data, state_out.collider_pose, model.collider_thickness)  # fmt: skip
+            self._pull_stitches(model, state_out, dt, dynamic)
         if model.body_count:
             advance_bodies(state_in.bodies_x, state_in.bodies_q, state_in.bodies_v, state_in.bodies_w,
                            state_out.bodies_x, state_out.bodies_q, state_out.bodies_v, state_out.bodies_w,
@@ -84,13 +86,18 @@ class CollisionPass:
                                      state_out.collider_pose, self._feature_work, dynamic=dynamic)  # fmt: skip
             self.feature_contacts = self._feature_work.contacts
         if self._moving_work is None:
-            self._moving_work = [(c, MovingMeshWorkspace(collider, model.particle_count))
+            self._moving_work = [(c, MovingMeshWorkspace(collider, model))
                                  for c, collider in enumerate(model.colliders) if collider.kind == KIND_DEFORMING]
         if self._moving_work:
             place_moving_meshes(model, state_in.t, state_out.t, state_in.collider_pose, state_out.collider_pose,
                                 self._moving_work)  # fmt: skip
-            self.moving_contacts = resolve_moving_mesh_contacts(model, state_in.x, state_out.x, state_out.v, dt,
+            self.moving_contacts = resolve_moving_mesh_contacts(model, state_in.x, state_out.x, state_out.v,
+                                                                state_out.collider_pose, dt,
                                                                 self._moving_work)  # fmt: skip
+            if len(model.stitches):  # close the seams the body pushed open, then clear its edges again
+                self._pull_stitches(model, state_out, dt, dynamic)
+                resolve_moving_mesh_edges(model, state_in.x, state_out.x, state_out.v, state_out.collider_pose, dt,
+                                          self._moving_work)  # fmt: skip
         if model.self_collision:
             if self._self_work is None:
                 self._self_work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
@@ -102,7 +109,10 @@ class CollisionPass:
             self.self_held = max(self.self_held, work.held)
             self.capped = max(self.capped, self._self_work.capped)
             if self._moving_work:  # the bound may hold a particle back where the mesh has since moved
-                resolve_moving_mesh_contacts(model, state_in.x, state_out.x, state_out.v, dt, self._moving_work)
+                if len(model.stitches):  # and the layers' pushes open seams beside a fold
+                    self._pull_stitches(model, state_out, dt, dynamic)
+                resolve_moving_mesh_contacts(model, state_in.x, state_out.x, state_out.v, state_out.collider_pose, dt,
+                                             self._moving_work)  # fmt: skip
         if model.body_count:
             yield_bodies(state_out.x, model.inv_mass, model.thickness, state_out.bodies_x, state_out.body_pose,
                          model.body_kind, model.body_params, model.collider_data)  # fmt: skip
@@ -110,6 +120,12 @@ class CollisionPass:
                        state_out.body_pose)  # fmt: skip
         self.seconds += time.perf_counter() - start
         self.steps += 1
+
+    @staticmethod
+    def _pull_stitches(model: Model, state_out: State, dt: float, dynamic: bool) -> None:
+        pull_stitches(state_out.x, state_out.v, model.inv_mass, model.stitches, model.stitch_gap, model.stitch_sewing,
+                      state_out.t, dt, dynamic, model.collider_kind, model.collider_params, model.collider_data,
+                      state_out.collider_pose, model.collider_thickness)  # fmt: skip
 
     def runaway(self) -> str | None:
         """Say whether particles outran the self-collision speed cap since the last call (a runaway step)."""

@@ -41,6 +41,7 @@ from clothsim.sim.contacts import coulomb_share, friction_limited_push, project_
 FEATURE_ITERATIONS = 4  # Gauss-Seidel sweeps over the triangle-feature pairs
 FEATURE_SLACK = 0.01  # pairs closer than the thickness by less than this fraction of it are left alone
 STRETCH = 1.5  # the hash's cells allow triangles this many times their longest rest edge
+CROSSING = 1e-9  # m: a triangle and a segment closer than this meet (their closest points are rounding apart)
 FEATURE_LEVER = 4.0  # a pair whose push would move a corner more than this many times the push is left alone
 
 
@@ -227,7 +228,7 @@ def _local_triangle(pose, x, triangles, t):
 
 
 @njit(cache=True, inline="always")
-def _gap(feature, ax, ay, az, bx, by, bz, cx, cy, cz):
+def feature_gap(feature, ax, ay, az, bx, by, bz, cx, cy, cz):
     """The triangle's clearance from a feature: ``(gap [m], nx, ny, nz, wa, wb, wc, qx, qy, qz)`` with the push
     direction n and the triangle's point (weights w) and the feature's point q, in the collider's frame."""
     s, wa, wb, wc = segment_triangle_closest(feature[0], feature[1], feature[2], feature[3], feature[4],
@@ -242,11 +243,13 @@ def _gap(feature, ax, ay, az, bx, by, bz, cx, cy, cz):
     ux, uy, uz = feature[3] - feature[0], feature[4] - feature[1], feature[5] - feature[2]
     axial = (gx + qx - feature[0]) * ux + (gy + qy - feature[1]) * uy + (gz + qz - feature[2]) * uz
     beside = 0.0 <= axial <= ux * ux + uy * uy + uz * uz
-    if beside and along_1 <= 0.0 and along_2 <= 0.0:  # behind both faces: inside the solid
+    d = np.sqrt(gx * gx + gy * gy + gz * gz)
+    crossing = d <= CROSSING  # g is rounding, its direction (and the signs along the normals) noise
+    if crossing or (beside and along_1 <= 0.0 and along_2 <= 0.0):  # behind both faces: inside the solid
         mx, my, mz = feature[6] + feature[9], feature[7] + feature[10], feature[8] + feature[11]
         length = np.sqrt(mx * mx + my * my + mz * mz)
-        return max(along_1, along_2), mx / length, my / length, mz / length, wa, wb, wc, qx, qy, qz
-    d = np.sqrt(gx * gx + gy * gy + gz * gz)  # > 0: g = 0 is beside the segment and behind both faces
+        gap = 0.0 if crossing else max(along_1, along_2)
+        return gap, mx / length, my / length, mz / length, wa, wb, wc, qx, qy, qz
     return d, gx / d, gy / d, gz / d, wa, wb, wc, qx, qy, qz
 
 
@@ -277,11 +280,11 @@ def _beyond_a_face(feature, ax, ay, az, bx, by, bz, cx, cy, cz, clearance):
 
 
 @njit(cache=True, inline="always")
-def _too_close(feature, thickness, ax, ay, az, bx, by, bz, cx, cy, cz):
+def too_close(feature, thickness, ax, ay, az, bx, by, bz, cx, cy, cz):
     limit = (1.0 - FEATURE_SLACK) * thickness
     return (_overlaps(feature, ax, ay, az, bx, by, bz, cx, cy, cz, thickness)
             and not _beyond_a_face(feature, ax, ay, az, bx, by, bz, cx, cy, cz, limit)
-            and _gap(feature, ax, ay, az, bx, by, bz, cx, cy, cz)[0] < limit)  # fmt: skip
+            and feature_gap(feature, ax, ay, az, bx, by, bz, cx, cy, cz)[0] < limit)  # fmt: skip
 
 
 @njit(cache=True, inline="always")
@@ -326,7 +329,7 @@ def _near_features(triangles, x, pose, thickness, has_features, features, featur
                     f = entry_feature[entry]
                 else:
                     continue
-                if _too_close(features[f], thickness[c], ax, ay, az, bx, by, bz, cx, cy, cz):
+                if too_close(features[f], thickness[c], ax, ay, az, bx, by, bz, cx, cy, cz):
                     if fill:
                         pairs[at + found, 0], pairs[at + found, 1] = t, f
                     found += 1
@@ -348,7 +351,7 @@ def _push_off(pairs, triangles, x_in, x, v, inv_mass, pose_in, pose_out, kind, p
             t, f = pairs[k, 0], pairs[k, 1]
             c = feature_collider[f]
             ax, ay, az, bx, by, bz, cx, cy, cz = _local_triangle(pose_out[c], x, triangles, t)
-            gap, nx, ny, nz, wa, wb, wc, qx, qy, qz = _gap(features[f], ax, ay, az, bx, by, bz, cx, cy, cz)
+            gap, nx, ny, nz, wa, wb, wc, qx, qy, qz = feature_gap(features[f], ax, ay, az, bx, by, bz, cx, cy, cz)
             if gap >= (1.0 - FEATURE_SLACK) * thickness[c]:
                 continue
             i0, i1, i2 = triangles[t, 0], triangles[t, 1], triangles[t, 2]
@@ -374,18 +377,17 @@ def _push_off(pairs, triangles, x_in, x, v, inv_mass, pose_in, pose_out, kind, p
                                                             x[i, 2] + w * m * dz, kind, params, data, pose_out,
                                                             thickness)  # fmt: skip
             if dynamic:
-                _stop_approach(v, i0, i1, i2, wa, wb, wc, w0, w1, w2, weight, pose_out[c], sx, sy, sz, nx, ny, nz,
-                               friction[c])  # fmt: skip
+                mx, my, mz = surface_velocity(pose_out[c], sx, sy, sz)
+                stop_approach(v, i0, i1, i2, wa, wb, wc, w0, w1, w2, weight, mx, my, mz, nx, ny, nz, friction[c])
     return pushed
 
 
 @njit(cache=True, inline="always")
-def _stop_approach(v, i0, i1, i2, wa, wb, wc, w0, w1, w2, weight, pose, sx, sy, sz, nx, ny, nz, friction):
+def stop_approach(v, i0, i1, i2, wa, wb, wc, w0, w1, w2, weight, ux, uy, uz, nx, ny, nz, friction):
     """Take the velocity of the triangle's point p towards the feature away (inelastic), with Coulomb friction on
-    its tangential part, relative to the collider's material at the world point s: the rule of particle contact
+    its tangential part, relative to the feature's material moving at u [m/s]: the rule of particle contact
     (``clothsim.sim.contacts.resolve_contact``). The push itself becomes no velocity: it may be the whole
     thickness in one step, where the triangle came to the edge over many."""
-    ux, uy, uz = surface_velocity(pose, sx, sy, sz)
     rx, ry, rz = -ux, -uy, -uz
     for i, w in ((i0, wa), (i1, wb), (i2, wc)):
         rx += w * v[i, 0]

@@ -16,9 +16,9 @@ step p0 -> p1 is then tested against the triangles whose boxes it meets:
 The side is outside (where the normals face) on a closed mesh, and the particle's side at the step's start on
 an open one. A pushed particle takes the surface's velocity (its vertices' interpolated over the step) plus its
 own relative velocity without the part into the surface, less Coulomb friction. So no particle ends a step on
-the wrong side of a triangle it met, however fast the mesh moves. Not handled: an edge of the mesh passing
-between cloth particles without any particle crossing a triangle (edge-edge contact), and rigid bodies against
-deforming meshes.
+the wrong side of a triangle it met, however fast the mesh moves. An edge or corner of the mesh passing between
+the particles is the cloth's triangles' contact with its convex edges (``clothsim.sim.moving_mesh_edges``), which
+runs next. Not handled: rigid bodies against deforming meshes.
 """
 
 import numpy as np
@@ -26,7 +26,9 @@ from numba import njit, prange
 
 from clothsim.geometry.motion import place_vertices
 from clothsim.geometry.proximity import point_triangle_closest
+from clothsim.geometry.swept_hash import bucket_of, cell_of, first_shared_cell, hash_triangles, swept_box
 from clothsim.sim.model import Model
+from clothsim.sim.moving_mesh_edges import MovingEdges, resolve_moving_mesh_edges
 
 SIGN_SAMPLES = 8  # subintervals of the step in which f's sign is tested
 BISECTIONS = 24
@@ -36,7 +38,7 @@ INSIDE_TOLERANCE = 1e-6  # barycentric slack: a crossing on a shared edge belong
 class MovingMeshWorkspace:
     """Buffers of one deforming collider, made once: its vertices at a step's ends and its spatial hash."""
 
-    def __init__(self, collider, particle_count: int) -> None:
+    def __init__(self, collider, model: Model) -> None:
         first, triangles = collider.samples[0], np.ascontiguousarray(collider.triangles, dtype=np.int64)
         self.triangles = triangles
         self.start = np.zeros_like(first)
@@ -50,7 +52,8 @@ class MovingMeshWorkspace:
         self.times = np.ascontiguousarray(collider.times, dtype=np.float64)
         self.samples = np.ascontiguousarray(collider.samples, dtype=np.float64)
         self.closed = collider.closed
-        self.pushed = np.zeros(particle_count, dtype=np.bool_)
+        self.pushed = np.zeros(model.particle_count, dtype=np.bool_)
+        self.edges = MovingEdges(triangles, collider.closed, model)
 
 
 def place_moving_meshes(model: Model, t_in: float, t_out: float, pose_in, pose_out, workspaces) -> None:
@@ -71,69 +74,17 @@ def place_moving_meshes(model: Model, t_in: float, t_out: float, pose_in, pose_o
             hash_triangles(work.start, work.end, work.triangles, margin, work.cell, work.bucket_start, work.entries)
 
 
-def resolve_moving_mesh_contacts(model: Model, x_in, x_out, v_out, dt: float, workspaces) -> int:
-    """Keep every free particle on its side of each placed deforming collider's moving triangles over the step;
-    return how many particles were pushed."""
+def resolve_moving_mesh_contacts(model: Model, x_in, x_out, v_out, pose_out, dt: float, workspaces) -> int:
+    """Keep every free particle on its side of each placed deforming collider's moving triangles over the step,
+    then the cloth's triangles off its convex edges (``clothsim.sim.moving_mesh_edges``; ``pose_out``: every
+    collider's pose at the step's end); return how many particles were pushed."""
     touching = 0
     for c, work in workspaces:
         touching += push_particles(x_in, x_out, v_out, model.inv_mass, work.start, work.end, work.triangles,
                                    model.collider_thickness[c], model.collider_friction[c, 1], work.closed,
                                    work.cell, work.bucket_start, work.entries, dt, work.pushed)  # fmt: skip
+    resolve_moving_mesh_edges(model, x_in, x_out, v_out, pose_out, dt, workspaces)
     return touching
-
-
-@njit(cache=True, inline="always")
-def _cell(value, cell):
-    return int(np.floor(value / cell))
-
-
-@njit(cache=True, inline="always")
-def _swept_box(start, end, triangles, t):
-    """The box of triangle t's vertices at the step's start and end."""
-    x0 = y0 = z0 = np.inf
-    x1 = y1 = z1 = -np.inf
-    for corner in range(3):
-        v = triangles[t, corner]
-        x0, y0, z0 = min(x0, start[v, 0], end[v, 0]), min(y0, start[v, 1], end[v, 1]), min(z0, start[v, 2], end[v, 2])
-        x1, y1, z1 = max(x1, start[v, 0], end[v, 0]), max(y1, start[v, 1], end[v, 1]), max(z1, start[v, 2], end[v, 2])
-    return x0, y0, z0, x1, y1, z1
-
-
-@njit(cache=True, inline="always")
-def _bucket(ix, iy, iz, buckets):
-    return ((ix * 73856093) ^ (iy * 19349663) ^ (iz * 83492791)) & (buckets - 1)
-
-
-@njit(cache=True)
-def hash_triangles(start, end, triangles, margin, cell, bucket_start, entries):
-    """Put each triangle in the buckets of the cells its swept box (grown by ``margin``) meets; return how many
-    entries that takes (when more than ``entries`` holds, only the counts are right)."""
-    buckets = bucket_start.shape[0] - 1
-    bucket_start[:] = 0
-    for pass_ in range(2):
-        for t in range(triangles.shape[0]):
-            x0, y0, z0, x1, y1, z1 = _swept_box(start, end, triangles, t)
-            ix0, iy0, iz0 = _cell(x0 - margin, cell), _cell(y0 - margin, cell), _cell(z0 - margin, cell)
-            ix1, iy1, iz1 = _cell(x1 + margin, cell), _cell(y1 + margin, cell), _cell(z1 + margin, cell)
-            for ix in range(ix0, ix1 + 1):
-                for iy in range(iy0, iy1 + 1):
-                    for iz in range(iz0, iz1 + 1):
-                        b = _bucket(ix, iy, iz, buckets)
-                        if pass_ == 0:
-                            bucket_start[b + 1] += 1
-                        else:
-                            entries[bucket_start[b]] = t
-                            bucket_start[b] += 1
-        if pass_ == 0:
-            for b in range(buckets):
-                bucket_start[b + 1] += bucket_start[b]
-            if bucket_start[buckets] > entries.shape[0]:
-                return bucket_start[buckets]
-    # the fill pass advanced each start to the next bucket's: shift back
-    for b in range(buckets, 0, -1):
-        bucket_start[b] = bucket_start[b - 1]
-    bucket_start[0] = 0
-    return bucket_start[buckets]
 
 
 @njit(cache=True, inline="always")
@@ -260,19 +211,19 @@ def push_particles(x_in, x_out, v_out, inv_mass, start, end, triangles, thicknes
         for _ in range(2):
             lx, ly, lz = min(p0[0], p1[0]) - thickness, min(p0[1], p1[1]) - thickness, min(p0[2], p1[2]) - thickness
             hx, hy, hz = max(p0[0], p1[0]) + thickness, max(p0[1], p1[1]) + thickness, max(p0[2], p1[2]) + thickness
-            ix0, iy0, iz0 = _cell(lx, cell), _cell(ly, cell), _cell(lz, cell)
-            for ix in range(ix0, _cell(hx, cell) + 1):
-                for iy in range(iy0, _cell(hy, cell) + 1):
-                    for iz in range(iz0, _cell(hz, cell) + 1):
-                        b = _bucket(ix, iy, iz, buckets)
+            ix0, iy0, iz0 = cell_of(lx, cell), cell_of(ly, cell), cell_of(lz, cell)
+            for ix in range(ix0, cell_of(hx, cell) + 1):
+                for iy in range(iy0, cell_of(hy, cell) + 1):
+                    for iz in range(iz0, cell_of(hz, cell) + 1):
+                        b = bucket_of(ix, iy, iz, buckets)
                         for e in range(bucket_start[b], bucket_start[b + 1]):
                             t = entries[e]
-                            x0, y0, z0, x1, y1, z1 = _swept_box(start, end, triangles, t)
+                            x0, y0, z0, x1, y1, z1 = swept_box(start, end, triangles, t)
                             x0, y0, z0 = x0 - thickness, y0 - thickness, z0 - thickness
                             x1, y1, z1 = x1 + thickness, y1 + thickness, z1 + thickness
                             if x0 > hx or x1 < lx or y0 > hy or y1 < ly or z0 > hz or z1 < lz:
                                 continue  # the boxes miss (a triangle hashed to this bucket from another cell)
-                            first = (max(ix0, _cell(x0, cell)), max(iy0, _cell(y0, cell)), max(iz0, _cell(z0, cell)))
+                            first = first_shared_cell(ix0, iy0, iz0, x0, y0, z0, cell)
                             if (ix, iy, iz) != first:
                                 continue  # tested in the first cell both boxes share
                             ta, tb, tc = triangles[t, 0], triangles[t, 1], triangles[t, 2]
