@@ -62,6 +62,22 @@ def test_a_cache_of_another_mesh_or_too_short_for_the_run_is_one_line(tmp_path):
         read_collider_animation(pc2, 30.0, 4, 2.0, where="colliders[0]")
 
 
+@pytest.mark.parametrize("suffix, header", [("pc2", 32), ("mdd", 8)])
+def test_a_cache_cut_short_says_how_many_bytes_it_has_and_needs(tmp_path, suffix, header):
+    """A file shorter than its header announces (a copy stopped part way) is one line with both sizes."""
+    _caches(tmp_path, _samples())
+    whole = (tmp_path / f"body.{suffix}").read_bytes()
+    cut = tmp_path / f"cut.{suffix}"
+    cut.write_bytes(whole[:-12])  # the last point of the last sample missing
+    with pytest.raises(SceneError, match=rf"cut.{suffix}: cannot read point cache: cut short: the file has "
+                                         rf"{len(whole) - 12} bytes, its 5 (samples|frames) of 4 points need "
+                                         rf"{len(whole)}"):  # fmt: skip
+        read_collider_animation(str(cut), 30.0, 4, 0.1, where="colliders[0]")
+    cut.write_bytes(whole[: header - 2])  # a PC2's first 12 bytes say what it is
+    with pytest.raises(SceneError, match=rf"cut short: the file has {header - 2} bytes, its header needs {header}$"):
+        read_collider_animation(str(cut), 30.0, 4, 0.1, where="colliders[0]")
+
+
 def test_the_command_line_says_what_is_wrong_with_an_animation(tmp_path, capsys):
     _caches(tmp_path, _samples(), fps=60.0)
     _write_obj(tmp_path / "rest.obj", TETRAHEDRON)

@@ -46,15 +46,25 @@ def read_pc2(path: str | Path) -> np.ndarray:
     """Read a PC2 file into positions, shape (samples, points, 3), float32."""
     data = Path(path).read_bytes()
     if data[:12] != PC2_MAGIC:
-        raise ValueError(f"{path}: not a PC2 file")
+        raise ValueError("not a PC2 file")
+    _check_size(data, 32, "its header needs")
     points, samples = int(np.frombuffer(data, "<i4", 1, 16)[0]), int(np.frombuffer(data, "<i4", 1, 28)[0])
+    _check_size(data, 32 + 12 * samples * points, f"its {samples} samples of {points} points need")
     return np.frombuffer(data, "<f4", samples * points * 3, 32).reshape(samples, points, 3)
+
+
+def _check_size(data: bytes, needed: int, what: str) -> None:
+    """Raise ValueError unless ``data`` holds the ``needed`` bytes of ``what`` its header announces."""
+    if len(data) < needed:
+        raise ValueError(f"cut short: the file has {len(data)} bytes, {what} {needed}")
 
 
 def read_mdd(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
     """Read an MDD file into (times (frames,) [s], positions (frames, points, 3))."""
     data = Path(path).read_bytes()
+    _check_size(data, 8, "its header needs")
     frames, points = (int(n) for n in np.frombuffer(data, ">i4", 2, 0))
+    _check_size(data, 8 + 4 * frames + 12 * frames * points, f"its {frames} frames of {points} points need")
     times = np.frombuffer(data, ">f4", frames, 8)
     return times, np.frombuffer(data, ">f4", frames * points * 3, 8 + 4 * frames).reshape(frames, points, 3)
 
