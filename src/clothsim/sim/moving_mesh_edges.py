@@ -56,9 +56,9 @@ class MovingEdges:
         hinges: ``(v0, v1, v2, v3)`` per edge (``clothsim.geometry.topology.edge_quads``), shape (E, 4).
         owned: Each mesh triangle's edges that it owns, -1 where another owns it, shape (T, 3).
         rows: Each edge at the step's end as a feature row (ends, the two faces' outward normals), (E, 12).
+        convex: Whether each edge is convex at the step's end, shape (E,).
         partner: Each cloth particle's seam partner, moved with it once sewn, or -1, shape (N,).
         partner_sewn: When that stitch is sewn [s], shape (N,).
-        convex: Whether each edge is convex at the step's end, shape (E,).
         contacts: Cloth triangle and edge pairs pushed apart in the last step.
     """
 
@@ -123,6 +123,7 @@ def resolve_moving_mesh_edges(model: Model, x_in, x_out, v_out, pose_out, dt: fl
 
 @njit(cache=True, inline="always")
 def _unit_normal(p, a, b, c):
+    """The unit normal of triangle (a, b, c) of points p, counter-clockwise, and whether it has one."""
     ex, ey, ez = p[b, 0] - p[a, 0], p[b, 1] - p[a, 1], p[b, 2] - p[a, 2]
     fx, fy, fz = p[c, 0] - p[a, 0], p[c, 1] - p[a, 1], p[c, 2] - p[a, 2]
     nx, ny, nz = ey * fz - ez * fy, ez * fx - ex * fz, ex * fy - ey * fx

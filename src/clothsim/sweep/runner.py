@@ -62,8 +62,7 @@ def run_sweep(plan: SweepPlan, out: str | Path, *, scheduler: str | None = None,
     runs_dir = out / "runs"
     runs_dir.mkdir(parents=True, exist_ok=True)
     _claim(out, plan)
-    for stale in runs_dir.glob(".partial-*"):  # left by a worker killed mid-run
-        shutil.rmtree(stale, ignore_errors=True)
+    _remove_partials(runs_dir)  # left by a worker killed mid-run in an earlier sweep
     keys = [axis.key for axis in plan.axes]
     records = {run.id: read_record(runs_dir / run.id) for run in plan.runs if (runs_dir / run.id / RECORD).is_file()}
     todo = [run for run in plan.runs if run.id not in records]
@@ -72,6 +71,7 @@ def run_sweep(plan: SweepPlan, out: str | Path, *, scheduler: str | None = None,
         log(f"{skipped} of {len(plan.runs)} runs already finished in {runs_dir}: skipped")
     if todo:
         _run_all(plan, todo, runs_dir, records, keys, out, scheduler=scheduler, workers=workers, progress=progress)
+        _remove_partials(runs_dir)  # and in this one: its run went to another worker and is finished
     write_manifest(out / "runs.csv", list(records.values()), keys)
     _, rows = manifest_rows(list(records.values()), keys)
     held = write_dataset(out / "dataset.zarr", runs_dir, rows, keys, plan.scene)
@@ -79,6 +79,11 @@ def run_sweep(plan: SweepPlan, out: str | Path, *, scheduler: str | None = None,
     for record in records.values():
         statuses[record["status"]] = statuses.get(record["status"], 0) + 1
     return SweepResult(planned=len(plan.runs), ran=len(todo), skipped=skipped, statuses=statuses, dataset_runs=held)
+
+
+def _remove_partials(runs_dir: Path) -> None:
+    for stale in runs_dir.glob(".partial-*"):
+        shutil.rmtree(stale, ignore_errors=True)
 
 
 def _run_all(plan, todo, runs_dir, records, keys, out, *, scheduler, workers, progress) -> None:
