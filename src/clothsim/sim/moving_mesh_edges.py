@@ -276,10 +276,16 @@ def _push_off(pairs, triangles, x_in, x, v, inv_mass, partner, partner_sewn, tim
                     if _sewn(partner, partner_sewn, time, i):
                         _move(x, partner[i], w * m * dx, w * m * dy, w * m * dz, kind, params, data, pose,
                               collider_thickness)  # fmt: skip
-            v0, v1, v2 = v[i0].copy(), v[i1].copy(), v[i2].copy()
+            # a sewn corner's partner takes the same velocity change (kept as scalars: no allocation per pair)
+            a0, a1, a2 = v[i0, 0], v[i0, 1], v[i0, 2]
+            b0, b1, b2 = v[i1, 0], v[i1, 1], v[i1, 2]
+            c0, c1, c2 = v[i2, 0], v[i2, 1], v[i2, 2]
             stop_approach(v, i0, i1, i2, wa, wb, wc, w0, w1, w2, weight, mx / dt, my / dt, mz / dt, nx, ny, nz,
                           friction)  # fmt: skip
-            for i, old in ((i0, v0), (i1, v1), (i2, v2)):
+            for i, o0, o1, o2 in ((i0, a0, a1, a2), (i1, b0, b1, b2), (i2, c0, c1, c2)):
                 if _sewn(partner, partner_sewn, time, i):
-                    v[partner[i]] += v[i] - old
+                    j = partner[i]
+                    v[j, 0] += v[i, 0] - o0
+                    v[j, 1] += v[i, 1] - o1
+                    v[j, 2] += v[i, 2] - o2
     return pushed
