@@ -1,13 +1,15 @@
 """Rigid bodies (``clothsim.sim.bodies``): free flight, impacts on the floor and on each other, Coulomb
-sliding, and momentum exchanged with the cloth, each against an exact or textbook answer."""
+sliding, momentum exchanged with the cloth, and riding a deforming mesh, each against an exact or textbook
+answer."""
 
 import functools
 
 import numba
 import numpy as np
 import pytest
+import trimesh
 
-from clothsim.geometry.colliders import ColliderPlane
+from clothsim.geometry.colliders import ColliderDeformingMesh, ColliderPlane
 from clothsim.geometry.grid import build_grid
 from clothsim.geometry.mesh import lumped_vertex_area
 from clothsim.geometry.stencil import NO_SPRINGS
@@ -252,3 +254,44 @@ def test_sphere_pushing_a_free_cloth_conserves_total_momentum(solver):
     assert end.bodies_x[0, 2] < -0.2
     assert -end.bodies_v[0, 2] < 0.95 * v0
     assert -(model.mass @ end.v)[2] > 0.05 * sphere.mass * v0
+
+
+def _rising_slab(times, rise_speed, slide_speed, *, rise_until, slide_from):
+    """A closed 0.6 x 0.6 x 0.05 m slab mesh, its top at 0.3 m, rising at ``rise_speed`` until ``rise_until`` [s],
+    then still, then sliding along x at ``slide_speed`` [m/s] from ``slide_from``; return the collider and its top's
+    height and x shift at t."""
+    slab = trimesh.creation.box(extents=(0.6, 0.6, 0.05))
+    rest = np.asarray(slab.vertices) + (0.0, 0.0, 0.275)
+    rise = rise_speed * np.minimum(times, rise_until)
+    slide = slide_speed * np.maximum(times - slide_from, 0.0)
+    samples = rest[None] + np.stack([slide, np.zeros_like(times), rise], 1)[:, None]
+    collider = ColliderDeformingMesh(triangles=np.asarray(slab.faces), times=times, samples=samples, friction=0.8,
+                                     thickness=0.002)  # fmt: skip
+    return collider, lambda t: 0.3 + rise_speed * min(t, rise_until), lambda t: slide_speed * max(t - slide_from, 0.0)
+
+
+@pytest.mark.parametrize("body", [BodySphere(center=(0.0, 0.0, 0.4), radius=0.05, mass=0.3, friction=0.8),
+                                  BodyBox(center=(0.0, 0.0, 0.4), size=(0.1, 0.1, 0.1), mass=0.3, friction=0.8)],
+                         ids=["sphere", "box"])  # fmt: skip
+def test_a_body_lands_on_a_rising_deforming_mesh_rides_up_with_it_and_is_carried_along_by_friction(body):
+    """A body dropped on a slab that rises at 0.4 m/s, stops (the body flies on for 8 mm and lands), then slides
+    along x at 0.3 m/s: it stops on the moving triangles (never deeper than a millimetre into the 2 mm offset) and
+    rises with them. When the slab starts to
+    slide, friction 0.8 (the square root of the body's and the mesh's) makes the bottom of the body move with it:
+    the box at the slab's speed, the solid sphere rolling at 2/7 of it (its angular momentum about the contact
+    point, zero before, is kept by the impulse there: ``m v r - I w = 0`` with ``v - w r = V``)."""
+    times = np.linspace(0.0, 1.2, 121)
+    slab, top, shift = _rising_slab(times, 0.4, 0.3, rise_until=0.5, slide_from=0.7)
+    states = steps(world([body], [slab, ColliderPlane()], gravity=(0.0, 0.0, -G)), 1200, solver="symplectic_euler")
+    half = body.radius if isinstance(body, BodySphere) else 0.5 * body.size[2]
+    gaps = np.array([s.bodies_x[0, 2] - half - top(s.t) for s in states])
+    assert gaps.min() > 0.002 - 1e-3  # no deeper than 1 mm into the offset at any step
+    landed = [s for s in states if 0.35 < s.t < 0.5]
+    assert landed and all(abs(s.bodies_x[0, 2] - half - top(s.t) - 0.002) < 1e-3 for s in landed)
+    assert all(abs(s.bodies_v[0, 2] - 0.4) < 0.05 for s in landed)  # rising with the slab
+    end = states[-1]
+    assert abs(end.bodies_v[0, 0] - end.bodies_w[0, 1] * half - 0.3) < 0.005  # its bottom moves with the slab
+    assert end.bodies_v[0, 0] == pytest.approx(0.3 * (2 / 7 if isinstance(body, BodySphere) else 1.0), abs=0.005)
+    if isinstance(body, BodyBox):
+        # it slid until it caught up: 0.3 m/s at mu g, 5.7 mm
+        assert end.bodies_x[0, 0] - shift(end.t) == pytest.approx(-(0.3**2) / (2 * 0.8 * G), abs=1e-3)

@@ -16,7 +16,9 @@ faster than what gravity adds in two steps, so that resting contact does not jit
 is pushed out along the normals. Against the colliders and each other, a sphere contacts at its
 nearest point and a box at 26 points of its surface (corners, edge midpoints, face centres): boxes
 resting on other shapes by a face or an edge are resolved, a sharp collider point poking into a box
-face between them is not.
+face between them is not. A deforming mesh collider's moving triangles are met the same way, at the step's end,
+each body point against the triangle nearest it, relative to the surface's own velocity there
+(``find_mesh_contacts``).
 
 The cloth meets the bodies particle by particle (``couple_cloth``): each particle's step is swept in the
 body's frame (no tunnelling), the particle is kept ``thickness / 2`` off the surface, and the impulse
@@ -40,6 +42,8 @@ from clothsim.geometry import sdf
 from clothsim.geometry.collider_meshes import collider_surface
 from clothsim.geometry.colliders import Vec3, shape_row
 from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
+from clothsim.geometry.proximity import point_triangle_closest
+from clothsim.geometry.swept_hash import bucket_of, cell_of
 from clothsim.sim.contacts import clears, project_out, sweep
 
 BODY_STATE_WIDTH = 13
@@ -253,13 +257,16 @@ def _contact_points(kind, params, out):
     return count
 
 
-CONTACT_WIDTH = 12  # per contact: body a, body b (-1: collider c), point [m], normal, depth [m], mu, e, collider c
+# per contact: body a, body b (-1: collider c), point [m], normal, depth [m], mu, e, collider c, and the collider
+# surface's velocity there [m/s] (0 against a body)
+CONTACT_WIDTH = 15
 
 
 @njit(cache=True)
-def _find_contacts(x, pose, kind, params, friction, restitution, collider_kind, collider_params, collider_data,
+def find_contacts(x, pose, kind, params, friction, restitution, collider_kind, collider_params, collider_data,
                    collider_pose, collider_thickness, collider_friction, out):  # fmt: skip
-    """Write every touching contact point (depth > -SLOP) into ``out`` rows (CONTACT_WIDTH); return the count.
+    """Write every touching contact point (depth > -SLOP) with the colliders and the other bodies into ``out`` rows
+    (CONTACT_WIDTH); return the count. A deforming mesh is far from everything here (``find_mesh_contacts``).
 
     The normal points towards body a; the point lies on the surface it pushes (a sphere's, or the other shape's).
     """
@@ -283,6 +290,7 @@ def _find_contacts(x, pose, kind, params, friction, restitution, collider_kind, 
                 row[2], row[3], row[4] = px - radius * nx, py - radius * ny, pz - radius * nz
                 row[5], row[6], row[7], row[8] = nx, ny, nz, depth
                 row[9], row[10], row[11] = np.sqrt(friction[a] * collider_friction[c, 1]), restitution[a], c
+                row[12], row[13], row[14] = surface_velocity(collider_pose[c], row[2], row[3], row[4])
                 count += 1
         # against the bodies after it: a's points in b's shape, and b's in a's (once for two spheres)
         for b in range(a + 1, x.shape[0]):
@@ -309,12 +317,81 @@ def _find_contacts(x, pose, kind, params, friction, restitution, collider_kind, 
                         max(restitution[a], restitution[b]),
                         -1,
                     )
+                    row[12] = row[13] = row[14] = 0.0
                     count += 1
     return count
 
 
+@njit(cache=True)
+def find_mesh_contacts(x, pose, kind, params, friction, restitution, start, end, triangles, closed, cell,
+                       bucket_start, entries, thickness, mesh_friction, collider, dt, out, count):  # fmt: skip
+    """Write the contacts of every body's points with deforming collider ``collider``'s triangles at the step's end
+    into ``out`` rows from ``count`` on; return the new count.
+
+    ``start`` and ``end`` are its vertices at the step's ends, hashed by ``clothsim.geometry.swept_hash`` (cells
+    ``cell`` wide). Each body point (a sphere's centre, a box's 26) takes the triangle nearest it within its reach
+    (the sphere's radius plus ``thickness``): the normal runs from the nearest point to the body point, reversed
+    where the point is behind the triangle of a closed mesh (inside it), and the other side's velocity is the
+    surface's there over the step. A point deeper inside than its reach is not seen.
+    """
+    points = np.empty((26, 3))
+    buckets = bucket_start.shape[0] - 1
+    for a in range(x.shape[0]):
+        point_count = _contact_points(kind[a], params[a], points)
+        radius = params[a, 0] if kind[a] == sdf.KIND_SPHERE else 0.0
+        reach = radius + thickness
+        for i in range(point_count):
+            px, py, pz = to_world(pose[a], points[i, 0], points[i, 1], points[i, 2])
+            nearest, best, bu, bv, bw = reach * reach, -1, 0.0, 0.0, 0.0
+            for ix in range(cell_of(px - reach, cell), cell_of(px + reach, cell) + 1):
+                for iy in range(cell_of(py - reach, cell), cell_of(py + reach, cell) + 1):
+                    for iz in range(cell_of(pz - reach, cell), cell_of(pz + reach, cell) + 1):
+                        b = bucket_of(ix, iy, iz, buckets)
+                        for e in range(bucket_start[b], bucket_start[b + 1]):
+                            t = entries[e]
+                            ta, tb, tc = triangles[t, 0], triangles[t, 1], triangles[t, 2]
+                            squared, u, v_, w_ = point_triangle_closest(
+                                px, py, pz, end[ta, 0], end[ta, 1], end[ta, 2], end[tb, 0], end[tb, 1], end[tb, 2],
+                                end[tc, 0], end[tc, 1], end[tc, 2])  # fmt: skip
+                            if squared < nearest:
+                                nearest, best, bu, bv, bw = squared, t, u, v_, w_
+            if best < 0:
+                continue
+            ta, tb, tc = triangles[best, 0], triangles[best, 1], triangles[best, 2]
+            cx = bu * end[ta, 0] + bv * end[tb, 0] + bw * end[tc, 0]
+            cy = bu * end[ta, 1] + bv * end[tb, 1] + bw * end[tc, 1]
+            cz = bu * end[ta, 2] + bv * end[tb, 2] + bw * end[tc, 2]
+            ex, ey, ez = end[tb, 0] - end[ta, 0], end[tb, 1] - end[ta, 1], end[tb, 2] - end[ta, 2]
+            fx, fy, fz = end[tc, 0] - end[ta, 0], end[tc, 1] - end[ta, 1], end[tc, 2] - end[ta, 2]
+            gx, gy, gz = ey * fz - ez * fy, ez * fx - ex * fz, ex * fy - ey * fx  # the face's normal, unscaled
+            distance = np.sqrt(nearest)
+            if distance > 0.0:
+                nx, ny, nz = (px - cx) / distance, (py - cy) / distance, (pz - cz) / distance
+            else:
+                length = np.sqrt(gx * gx + gy * gy + gz * gz)
+                if length == 0.0:
+                    continue
+                nx, ny, nz = gx / length, gy / length, gz / length
+            signed = distance
+            if closed and (px - cx) * gx + (py - cy) * gy + (pz - cz) * gz < 0.0:  # inside: out is the other way
+                nx, ny, nz, signed = -nx, -ny, -nz, -distance
+            depth = thickness + radius - signed
+            if depth <= -SLOP:
+                continue
+            row = out[count]
+            row[0], row[1] = a, -1
+            row[2], row[3], row[4] = px - radius * nx, py - radius * ny, pz - radius * nz
+            row[5], row[6], row[7], row[8] = nx, ny, nz, depth
+            row[9], row[10], row[11] = np.sqrt(friction[a] * mesh_friction), restitution[a], collider
+            for k in range(3):
+                row[12 + k] = (bu * (end[ta, k] - start[ta, k]) + bv * (end[tb, k] - start[tb, k])
+                               + bw * (end[tc, k] - start[tc, k])) / dt  # fmt: skip
+            count += 1
+    return count
+
+
 @njit(cache=True, inline="always")
-def _relative_velocity(contact, v, w, pose, collider_pose):
+def _relative_velocity(contact, v, w, pose):
     """Velocity [m/s] of body a's material at the contact point relative to the other side's."""
     a, b = int(contact[0]), int(contact[1])
     px, py, pz = contact[2], contact[3], contact[4]
@@ -322,7 +399,7 @@ def _relative_velocity(contact, v, w, pose, collider_pose):
     if b >= 0:
         bx, by, bz = _point_velocity(b, v, w, pose, px, py, pz)
     else:
-        bx, by, bz = surface_velocity(collider_pose[int(contact[11])], px, py, pz)
+        bx, by, bz = contact[12], contact[13], contact[14]
     return ux - bx, uy - by, uz - bz
 
 
@@ -352,9 +429,9 @@ def _push(contact, v, w, inverse, mass, pose, jx, jy, jz):
 
 
 @njit(cache=True)
-def collide_bodies(x, v, w, pose, kind, params, mass, inertia, friction, restitution, collider_kind, collider_params,
-                   collider_data, collider_pose, collider_thickness, collider_friction, gravity, dt):  # fmt: skip
-    """Resolve every body against the colliders and each other at the end of a step, in place.
+def collide_bodies(x, v, w, pose, mass, inertia, contacts, found, gravity, dt):
+    """Resolve every body's first ``found`` contacts (rows of ``contacts``, from ``find_contacts`` and
+    ``find_mesh_contacts``) at the end of a step, in place.
 
     Sequential impulses with accumulated, clamped totals per contact point (Catto 2005): the normal
     impulse stays >= 0 (a point pushed too hard gives it back), the friction impulse within the
@@ -362,9 +439,6 @@ def collide_bodies(x, v, w, pose, kind, params, mass, inertia, friction, restitu
     Returns the number of contact points.
     """
     count = x.shape[0]
-    contacts = np.empty((26 * count * (collider_kind.shape[0] + count), CONTACT_WIDTH))
-    found = _find_contacts(x, pose, kind, params, friction, restitution, collider_kind, collider_params,
-                           collider_data, collider_pose, collider_thickness, collider_friction, contacts)  # fmt: skip
     inverse = np.empty((count, 3, 3))
     for b in range(count):
         world_inverse_inertia(pose[b], inertia[b], inverse[b])
@@ -373,14 +447,14 @@ def collide_bodies(x, v, w, pose, kind, params, mass, inertia, friction, restitu
     tangent_total = np.zeros((found, 3))
     target = np.zeros(found)
     for k in range(found):
-        ux, uy, uz = _relative_velocity(contacts[k], v, w, pose, collider_pose)
+        ux, uy, uz = _relative_velocity(contacts[k], v, w, pose)
         approach = -(ux * contacts[k, 5] + uy * contacts[k, 6] + uz * contacts[k, 7])
         target[k] = contacts[k, 10] * approach if approach > bounce_speed else 0.0  # the rebound speed
     for _ in range(CONTACT_ITERATIONS):
         for k in range(found):
             contact = contacts[k]
             nx, ny, nz = contact[5], contact[6], contact[7]
-            ux, uy, uz = _relative_velocity(contact, v, w, pose, collider_pose)
+            ux, uy, uz = _relative_velocity(contact, v, w, pose)
             normal_speed = ux * nx + uy * ny + uz * nz
             total = max(normal_total[k] + (target[k] - normal_speed) / _pair_inverse_mass(contact, inverse, mass, pose,
                                                                                           nx, ny, nz), 0.0)  # fmt: skip
@@ -388,7 +462,7 @@ def collide_bodies(x, v, w, pose, kind, params, mass, inertia, friction, restitu
             normal_total[k] = total
             _push(contact, v, w, inverse, mass, pose, j * nx, j * ny, j * nz)
             # friction: cancel the tangential slip, the accumulated impulse kept within the cone
-            ux, uy, uz = _relative_velocity(contact, v, w, pose, collider_pose)
+            ux, uy, uz = _relative_velocity(contact, v, w, pose)
             normal_speed = ux * nx + uy * ny + uz * nz
             tx, ty, tz = ux - normal_speed * nx, uy - normal_speed * ny, uz - normal_speed * nz
             slip = np.sqrt(tx * tx + ty * ty + tz * tz)

@@ -3,8 +3,19 @@ against collider edges, cloth against deforming meshes, cloth against itself."""
 
 import time
 
+import numpy as np
+
 from clothsim.geometry.sdf import KIND_DEFORMING
-from clothsim.sim.bodies import advance_bodies, body_poses, collide_bodies, couple_cloth, yield_bodies
+from clothsim.sim.bodies import (
+    CONTACT_WIDTH,
+    advance_bodies,
+    body_poses,
+    collide_bodies,
+    couple_cloth,
+    find_contacts,
+    find_mesh_contacts,
+    yield_bodies,
+)
 from clothsim.sim.feature_contact import FeatureContactWorkspace, resolve_feature_contacts
 from clothsim.sim.model import Model
 from clothsim.sim.moving_mesh_contact import MovingMeshWorkspace, place_moving_meshes, resolve_moving_mesh_contacts
@@ -18,7 +29,7 @@ class CollisionPass:
     """Moves the bodies and resolves the contacts between bodies, colliders and cloth, after a solver's step.
 
     Order within a step: the cloth's stitches are pulled to their allowed gaps (``clothsim.sim.stitches``); the
-    bodies move freely and are resolved against the colliders and each other
+    bodies move freely and are resolved against the colliders, the deforming meshes' triangles and each other
     (``clothsim.sim.bodies``); the cloth's step is then resolved against the bodies, both ways (a particle a body
     pressed into a collider goes back to the collider's side, and the body gives way at the end); then its
     triangles against the colliders' edges (``clothsim.sim.feature_contact``); then its particles against
@@ -50,6 +61,7 @@ class CollisionPass:
         self._self_work: SelfCollisionWorkspace | None = None
         self._feature_work: FeatureContactWorkspace | None = None
         self._moving_work: list | None = None
+        self._body_contacts = np.empty((0, CONTACT_WIDTH))
         self.moving_contacts = 0
         self.self_contacts = self.body_contacts = self.cloth_body_contacts = self.feature_contacts = 0
         self.self_pairs = self.self_rebuilds = self.self_held = 0
@@ -61,36 +73,25 @@ class CollisionPass:
         start = time.perf_counter()
         if len(model.stitches):
             self._pull_stitches(model, state_out, dt, dynamic)
+        meshes = self.moving_meshes(model, state_in, state_out)
         if model.body_count:
             advance_bodies(state_in.bodies_x, state_in.bodies_q, state_in.bodies_v, state_in.bodies_w,
                            state_out.bodies_x, state_out.bodies_q, state_out.bodies_v, state_out.bodies_w,
                            model.body_inertia, model.gravity, dt, state_out.body_pose)  # fmt: skip
-            self.body_contacts = collide_bodies(
-                state_out.bodies_x, state_out.bodies_v, state_out.bodies_w, state_out.body_pose, model.body_kind,
-                model.body_params, model.body_mass, model.body_inertia, model.body_friction, model.body_restitution,
-                model.collider_kind, model.collider_params, model.collider_data, state_out.collider_pose,
-                model.collider_thickness, model.collider_friction, model.gravity, dt,
-            )  # fmt: skip
+            self.body_contacts = self._collide_bodies(model, state_out, meshes, dt)
             self.cloth_body_contacts = couple_cloth(
                 state_in.x, state_out.x, state_out.v, model.inv_mass, model.thickness, state_out.bodies_x,
                 state_out.bodies_v, state_out.bodies_w, state_in.body_pose, state_out.body_pose, model.body_kind,
                 model.body_params, model.collider_data, model.body_mass, model.body_inertia, model.body_friction, dt,
                 model.collider_kind, model.collider_params, state_out.collider_pose, model.collider_thickness,
             )  # fmt: skip
-        if self._model is not model:
-            self._model, self._self_work, self._feature_work, self._moving_work = model, None, None, None
         if len(model.collider_features):
             if self._feature_work is None:
                 self._feature_work = FeatureContactWorkspace(model)
             resolve_feature_contacts(model, state_in.x, state_out.x, state_out.v, state_in.collider_pose,
                                      state_out.collider_pose, self._feature_work, dynamic=dynamic)  # fmt: skip
             self.feature_contacts = self._feature_work.contacts
-        if self._moving_work is None:
-            self._moving_work = [(c, MovingMeshWorkspace(collider, model))
-                                 for c, collider in enumerate(model.colliders) if collider.kind == KIND_DEFORMING]
-        if self._moving_work:
-            place_moving_meshes(model, state_in.t, state_out.t, state_in.collider_pose, state_out.collider_pose,
-                                self._moving_work)  # fmt: skip
+        if meshes:
             self.moving_contacts = resolve_moving_mesh_contacts(model, state_in.x, state_out.x, state_out.v,
                                                                 state_out.collider_pose, dt,
                                                                 self._moving_work)  # fmt: skip
@@ -120,6 +121,38 @@ class CollisionPass:
                        state_out.body_pose)  # fmt: skip
         self.seconds += time.perf_counter() - start
         self.steps += 1
+
+    def moving_meshes(self, model: Model, state_in: State, state_out: State) -> list:
+        """Return the deforming meshes' workspaces (``(collider index, MovingMeshWorkspace)``), their vertices placed
+        at the times of ``state_in`` and ``state_out``: a solver may ask before its step's solve."""
+        self._workspaces(model)
+        if self._moving_work is None:
+            self._moving_work = [(c, MovingMeshWorkspace(collider, model))
+                                 for c, collider in enumerate(model.colliders) if collider.kind == KIND_DEFORMING]  # fmt: skip
+        place_moving_meshes(model, state_in.t, state_out.t, state_in.collider_pose, state_out.collider_pose,
+                            self._moving_work)  # fmt: skip
+        return self._moving_work
+
+    def _workspaces(self, model: Model) -> None:
+        """Drop the workspaces made for another model."""
+        if self._model is not model:
+            self._model, self._self_work, self._feature_work, self._moving_work = model, None, None, None
+            self._body_contacts = np.empty((26 * model.body_count * (len(model.collider_kind) + model.body_count),
+                                            CONTACT_WIDTH))  # fmt: skip
+
+    def _collide_bodies(self, model: Model, state_out: State, meshes: list, dt: float) -> int:
+        """Resolve the bodies against the colliders, the deforming meshes and each other; return the contacts."""
+        x, pose, contacts = state_out.bodies_x, state_out.body_pose, self._body_contacts
+        found = find_contacts(x, pose, model.body_kind, model.body_params, model.body_friction, model.body_restitution,
+                              model.collider_kind, model.collider_params, model.collider_data, state_out.collider_pose,
+                              model.collider_thickness, model.collider_friction, contacts)  # fmt: skip
+        for c, work in meshes:
+            found = find_mesh_contacts(x, pose, model.body_kind, model.body_params, model.body_friction,
+                                       model.body_restitution, work.start, work.end, work.triangles, work.closed,
+                                       work.cell, work.bucket_start, work.entries, model.collider_thickness[c],
+                                       model.collider_friction[c, 1], c, dt, contacts, found)  # fmt: skip
+        return collide_bodies(x, state_out.bodies_v, state_out.bodies_w, pose, model.body_mass, model.body_inertia,
+                              contacts, found, model.gravity, dt)  # fmt: skip
 
     @staticmethod
     def _pull_stitches(model: Model, state_out: State, dt: float, dynamic: bool) -> None:
