@@ -127,8 +127,8 @@ class CollisionPass:
         at the times of ``state_in`` and ``state_out``: a solver may ask before its step's solve."""
         self._workspaces(model)
         if self._moving_work is None:
-            self._moving_work = [(c, MovingMeshWorkspace(collider, model))
-                                 for c, collider in enumerate(model.colliders) if collider.kind == KIND_DEFORMING]  # fmt: skip
+            deforming = [c for c, collider in enumerate(model.colliders) if collider.kind == KIND_DEFORMING]
+            self._moving_work = [(c, MovingMeshWorkspace(model.colliders[c], model)) for c in deforming]
         place_moving_meshes(model, state_in.t, state_out.t, state_in.collider_pose, state_out.collider_pose,
                             self._moving_work)  # fmt: skip
         return self._moving_work
