@@ -28,9 +28,9 @@ def _angles(x, triangles):
     return np.concatenate(angles)
 
 
+@pytest.mark.parametrize("h", [0.02, 0.005])  # m: the second's area limit, 1.6e-5 m^2, once went to Triangle as 1.6e-05
 @pytest.mark.parametrize("outline", [SQUARE, L_SHAPE], ids=["square", "L"])
-def test_a_panel_is_filled_with_quality_triangles_of_the_edge_length(outline):
-    h = 0.02
+def test_a_panel_is_filled_with_quality_triangles_of_the_edge_length(outline, h):
     garment = build_garment([Panel("p", outline)], [], h)
     uv, triangles = garment.mesh.uv, garment.mesh.triangles
     np.testing.assert_array_equal(uv, garment.mesh.uv)

@@ -228,9 +228,11 @@ def _triangulate(outline: np.ndarray, segments: list[int], edge_length: float):
     total = len(boundary)
     points[-1][-1] = 0  # the last edge ends at corner 0
     ring = np.arange(total)
+    # the area limit in positional notation: Triangle reads "a1.6e-05" as a limit of 1.6 and then switch e
+    area = np.format_float_positional(AREA_PER_EDGE_SQUARED * edge_length**2, trim="-")
     result = triangle.triangulate(
         {"vertices": np.asarray(boundary), "segments": np.column_stack([ring, np.roll(ring, -1)])},
-        f"pYYq30a{AREA_PER_EDGE_SQUARED * edge_length**2:.17g}Q",
+        f"pYYq30a{area}Q",
     )
     vertices, faces = result["vertices"], result["triangles"].astype(np.int32)
     if len(vertices) < total or not np.array_equal(vertices[:total], np.asarray(boundary)):
