@@ -124,7 +124,7 @@ class CollisionPass:
 
     def moving_meshes(self, model: Model, state_in: State, state_out: State) -> list:
         """Return the deforming meshes' workspaces (``(collider index, MovingMeshWorkspace)``), their vertices placed
-        at the times of ``state_in`` and ``state_out``: a solver may ask before its step's solve."""
+        at the times of ``state_in`` and ``state_out`` and hashed."""
         self._workspaces(model)
         if self._moving_work is None:
             deforming = [c for c, collider in enumerate(model.colliders) if collider.kind == KIND_DEFORMING]

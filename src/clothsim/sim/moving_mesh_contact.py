@@ -43,7 +43,7 @@ class MovingMeshWorkspace:
         self.triangles = triangles
         self.start = np.zeros_like(first)
         self.end = np.zeros_like(first)
-        self.start_time = self.end_time = np.nan  # the times ``start`` and ``end`` hold the vertices at
+        self.end_time = np.nan  # the time ``end`` holds the vertices at
         edges = np.linalg.norm(first[triangles] - first[np.roll(triangles, 1, axis=1)], axis=2)
         self.cell = max(float(edges.mean()), 2.0 * collider.thickness, 1e-6)
         self.buckets = 1 << int(np.ceil(np.log2(max(4 * len(triangles), 64))))
@@ -57,17 +57,15 @@ class MovingMeshWorkspace:
 
 
 def place_moving_meshes(model: Model, t_in: float, t_out: float, pose_in, pose_out, workspaces) -> None:
-    """Place each deforming collider's vertices at ``t_in`` and ``t_out`` [s] and hash its swept triangles, unless
-    they are placed there already. ``workspaces`` pairs collider indices with their ``MovingMeshWorkspace``."""
+    """Place each deforming collider's vertices at ``t_in`` and ``t_out`` [s] and hash its swept triangles.
+    ``workspaces`` pairs collider indices with their ``MovingMeshWorkspace``."""
     for c, work in workspaces:
-        if (t_in, t_out) == (work.start_time, work.end_time):
-            continue
         if t_in == work.end_time:  # the last step ended where this one starts (not after a retaken frame)
             work.start, work.end = work.end, work.start
         else:
             place_vertices(work.times, work.samples, t_in, pose_in[c], work.start)
         place_vertices(work.times, work.samples, t_out, pose_out[c], work.end)
-        work.start_time, work.end_time = t_in, t_out
+        work.end_time = t_out
         margin = model.collider_thickness[c]
         needed = hash_triangles(work.start, work.end, work.triangles, margin, work.cell, work.bucket_start,
                                 work.entries)  # fmt: skip
