@@ -276,10 +276,10 @@ def _rising_slab(times, rise_speed, slide_speed, *, rise_until, slide_from):
 def test_a_body_lands_on_a_rising_deforming_mesh_rides_up_with_it_and_is_carried_along_by_friction(body):
     """A body dropped on a slab that rises at 0.4 m/s, stops (the body flies on for 8 mm and lands), then slides
     along x at 0.3 m/s: it stops on the moving triangles (never deeper than a millimetre into the 2 mm offset) and
-    rises with them. When the slab starts to
-    slide, friction 0.8 (the square root of the body's and the mesh's) makes the bottom of the body move with it:
-    the box at the slab's speed, the solid sphere rolling at 2/7 of it (its angular momentum about the contact
-    point, zero before, is kept by the impulse there: ``m v r - I w = 0`` with ``v - w r = V``)."""
+    rises with them. When the slab starts to slide, friction 0.8 (the square root of the body's and the mesh's)
+    makes the bottom of the body move with it: the box at the slab's speed, the solid sphere rolling at 2/7 of it
+    (its angular momentum about the contact point, zero before, is kept by the impulse there: ``m v r - I w = 0``
+    with ``v - w r = V``)."""
     times = np.linspace(0.0, 1.2, 121)
     slab, top, shift = _rising_slab(times, 0.4, 0.3, rise_until=0.5, slide_from=0.7)
     states = steps(world([body], [slab, ColliderPlane()], gravity=(0.0, 0.0, -G)), 1200, solver="symplectic_euler")

@@ -796,3 +796,15 @@ def _mesh_distance(x, vertices, triangles, closed, phi, normal):
             a, b, c = vertices[triangles[nearest, 0]], vertices[triangles[nearest, 1]], vertices[triangles[nearest, 2]]
             n = np.cross(b - a, c - a)
             normal[p] = n / np.sqrt(n @ n)
+
+
+@njit(cache=True, inline="always")
+def unit_normal(p, a, b, c):
+    """The unit normal of triangle (a, b, c) of points p, counter-clockwise, and whether it has one."""
+    ex, ey, ez = p[b, 0] - p[a, 0], p[b, 1] - p[a, 1], p[b, 2] - p[a, 2]
+    fx, fy, fz = p[c, 0] - p[a, 0], p[c, 1] - p[a, 1], p[c, 2] - p[a, 2]
+    nx, ny, nz = ey * fz - ez * fy, ez * fx - ex * fz, ex * fy - ey * fx
+    length = np.sqrt(nx * nx + ny * ny + nz * nz)
+    if length == 0.0:
+        return 0.0, 0.0, 0.0, False
+    return nx / length, ny / length, nz / length, True

@@ -42,7 +42,7 @@ from clothsim.geometry import sdf
 from clothsim.geometry.collider_meshes import collider_surface
 from clothsim.geometry.colliders import Vec3, shape_row
 from clothsim.geometry.motion import surface_velocity, to_local, to_world, to_world_direction
-from clothsim.geometry.proximity import point_triangle_closest
+from clothsim.geometry.proximity import point_triangle_closest, unit_normal
 from clothsim.geometry.swept_hash import bucket_of, cell_of
 from clothsim.sim.contacts import clears, project_out, sweep
 
@@ -361,17 +361,14 @@ def find_mesh_contacts(x, pose, kind, params, friction, restitution, start, end,
             cx = bu * end[ta, 0] + bv * end[tb, 0] + bw * end[tc, 0]
             cy = bu * end[ta, 1] + bv * end[tb, 1] + bw * end[tc, 1]
             cz = bu * end[ta, 2] + bv * end[tb, 2] + bw * end[tc, 2]
-            ex, ey, ez = end[tb, 0] - end[ta, 0], end[tb, 1] - end[ta, 1], end[tb, 2] - end[ta, 2]
-            fx, fy, fz = end[tc, 0] - end[ta, 0], end[tc, 1] - end[ta, 1], end[tc, 2] - end[ta, 2]
-            gx, gy, gz = ey * fz - ez * fy, ez * fx - ex * fz, ex * fy - ey * fx  # the face's normal, unscaled
+            gx, gy, gz, has_face = unit_normal(end, ta, tb, tc)
             distance = np.sqrt(nearest)
             if distance > 0.0:
                 nx, ny, nz = (px - cx) / distance, (py - cy) / distance, (pz - cz) / distance
+            elif has_face:
+                nx, ny, nz = gx, gy, gz
             else:
-                length = np.sqrt(gx * gx + gy * gy + gz * gz)
-                if length == 0.0:
-                    continue
-                nx, ny, nz = gx / length, gy / length, gz / length
+                continue
             signed = distance
             if closed and (px - cx) * gx + (py - cy) * gy + (pz - cz) * gz < 0.0:  # inside: out is the other way
                 nx, ny, nz, signed = -nx, -ny, -nz, -distance

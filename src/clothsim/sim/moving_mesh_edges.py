@@ -33,6 +33,7 @@ import numpy as np
 from numba import njit, prange
 
 from clothsim.geometry.collider_features import FEATURE_WIDTH
+from clothsim.geometry.proximity import unit_normal
 from clothsim.geometry.swept_hash import bucket_of, cell_of, first_shared_cell, swept_box
 from clothsim.geometry.topology import edge_quads, feature_owners
 from clothsim.sim.contacts import friction_limited_push, project_out
@@ -122,22 +123,10 @@ def resolve_moving_mesh_edges(model: Model, x_in, x_out, v_out, pose_out, dt: fl
 
 
 @njit(cache=True, inline="always")
-def _unit_normal(p, a, b, c):
-    """The unit normal of triangle (a, b, c) of points p, counter-clockwise, and whether it has one."""
-    ex, ey, ez = p[b, 0] - p[a, 0], p[b, 1] - p[a, 1], p[b, 2] - p[a, 2]
-    fx, fy, fz = p[c, 0] - p[a, 0], p[c, 1] - p[a, 1], p[c, 2] - p[a, 2]
-    nx, ny, nz = ey * fz - ez * fy, ez * fx - ex * fz, ex * fy - ey * fx
-    length = np.sqrt(nx * nx + ny * ny + nz * nz)
-    if length == 0.0:
-        return 0.0, 0.0, 0.0, False
-    return nx / length, ny / length, nz / length, True
-
-
-@njit(cache=True, inline="always")
 def _outward_normal(x, i0, i1, i2, mx, my, mz):
     """The unit normal of cloth triangle (i0, i1, i2) on the side of the unit vector m, or m where it is edge-on to
     m (within 60 degrees of square to it) or degenerate."""
-    nx, ny, nz, good = _unit_normal(x, i0, i1, i2)
+    nx, ny, nz, good = unit_normal(x, i0, i1, i2)
     along = nx * mx + ny * my + nz * mz
     if not good or abs(along) < 0.5:
         return mx, my, mz
@@ -151,8 +140,8 @@ def _edge_rows(vertices, hinges, rows, convex):
     behind the first face's plane."""
     for e in prange(hinges.shape[0]):
         v0, v1, v2, v3 = hinges[e, 0], hinges[e, 1], hinges[e, 2], hinges[e, 3]
-        n1x, n1y, n1z, good_1 = _unit_normal(vertices, v0, v1, v2)
-        n2x, n2y, n2z, good_2 = _unit_normal(vertices, v1, v0, v3)
+        n1x, n1y, n1z, good_1 = unit_normal(vertices, v0, v1, v2)
+        n2x, n2y, n2z, good_2 = unit_normal(vertices, v1, v0, v3)
         beyond = ((vertices[v3, 0] - vertices[v0, 0]) * n1x + (vertices[v3, 1] - vertices[v0, 1]) * n1y
                   + (vertices[v3, 2] - vertices[v0, 2]) * n1z)  # fmt: skip
         convex[e] = good_1 and good_2 and beyond < 0.0
