@@ -5,6 +5,8 @@ along the whole linear path of a step), linear momentum (the repulsion's weights
 rest state (a sheet lying on another sits ``thickness`` above it).
 """
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -258,10 +260,14 @@ def test_a_cloth_finer_than_its_thickness_runs_and_its_legs_still_collide():
     assert np.abs(x_out[legs] - model.x_rest[legs]).max() > 1e-4
 
 
-def test_a_sheet_moving_as_one_is_not_held_back_by_its_own_pairs():
+@pytest.mark.parametrize("grid", [False, True])
+def test_a_sheet_moving_as_one_is_not_held_back_by_its_own_pairs(grid):
     """A sheet pinned at one corner swings 0.06 rad about it in one step (its far edge moves 6.6 mm, 0.66 edge,
-    past its own pairs' reach): no pair closes, so the bound must shorten no step (the reaches alone held them)."""
+    past its own pairs' reach): no pair closes, so the bound must shorten no step (the reaches alone held them).
+    As a grid its tiles stay flat, and it lists none of its own pairs at all."""
     mesh = build_grid((12, 12), (0.11, 0.11), center=(0.0, 0.0, 0.5))
+    if not grid:
+        mesh = dataclasses.replace(mesh, grid_resolution=None)
     model = sheet_model(mesh, pinned=[0])
     angle, pin = 0.06, model.x_rest[0]
     rotation = np.array([[1.0, 0.0, 0.0], [0.0, np.cos(angle), -np.sin(angle)], [0.0, np.sin(angle), np.cos(angle)]])
@@ -269,6 +275,34 @@ def test_a_sheet_moving_as_one_is_not_held_back_by_its_own_pairs():
     moved = x_out.copy()
     work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
     resolve_self_collisions(model, model.x_rest, x_out, np.zeros_like(x_out), 1e-3, work, dynamic=True)
-    assert work.pairs_found > 0 and np.linalg.norm(moved - model.x_rest, axis=1).max() > 0.006
+    assert (work.pairs_found == 0) if grid else (work.pairs_found > 0)
+    assert np.linalg.norm(moved - model.x_rest, axis=1).max() > 0.006
     assert work.held == 0
     np.testing.assert_array_equal(x_out, moved)
+
+
+def test_a_fine_sheet_lists_none_of_its_own_pairs_until_it_folds_and_never_folds_through_itself():
+    """A 48 x 48 sheet of 4.3 mm edges under a 3 mm thickness: as a grid its flat tiles hold all of its own
+    pairs (none listed; without tiles every particle has dozens). Folded through itself in one step (one half,
+    tilted 5 degrees down, laid over the other 3 mm above it, passing through it on the way, inside tiles flat at
+    the step's start), the tiles there give way to the list and the step bound: nothing crosses along the step."""
+    mesh = build_grid((48, 48), (0.2, 0.2), center=(0.0, 0.0, 0.5))
+    counts = []
+    for tiled in (True, False):
+        model = sheet_model(mesh if tiled else dataclasses.replace(mesh, grid_resolution=None), thickness=0.003)
+        work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
+        x_out = model.x_rest + (0.0, 0.0, -0.001)
+        resolve_self_collisions(model, model.x_rest, x_out, np.zeros_like(x_out), 1e-3, work, dynamic=True)
+        counts.append(work.pairs_found / model.particle_count)
+    assert counts[0] == 0 and counts[1] > 20
+    model = sheet_model(mesh, thickness=0.003)
+    work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
+    x_in, x_out = model.x_rest.copy(), model.x_rest.copy()
+    fold = x_in[:, 0] > 0.002
+    out = x_in[fold, 0] - 0.002
+    x_in[fold, 0], x_in[fold, 2] = 0.002 + out * np.cos(np.radians(5)), 0.5 - out * np.sin(np.radians(5))
+    x_out[fold, 0], x_out[fold, 2] = 0.002 - out, 0.503
+    assert count_self_intersections(x_in, model.triangles) == 0
+    assert path_intersections(x_in, x_out, model.triangles, samples=8) > 0  # the move alone crosses
+    resolve_self_collisions(model, x_in, x_out, np.zeros_like(x_out), 1e-3, work, dynamic=True)
+    assert path_intersections(x_in, x_out, model.triangles, samples=32) == 0

@@ -20,6 +20,13 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
    edge is owned by one of its triangles, so each pair is found once. The list is kept while no feature
    has drifted so far (relative to the cloth's mean drift) from where it was made that a pair outside it
    could come within reach: ``drift + reach <= margin`` for every vertex, edge and triangle.
+   Flat tiles (``clothsim.sim.flat_tiles``, grid cloths): a pair whose features lie in one tile that is flat over
+   the step is not listed at all. Nothing in such a tile can touch during the step (that module's proof), so it
+   needs neither the bound nor the repulsion: it is one layer. A fine cloth's own neighbours within the list's
+   reach, dozens a particle, cost nothing while they stay flat. A tile is relied on only if it is flat to
+   ``LIST_LIMIT`` at the list, and it must stay flat to ``FLAT_LIMIT`` over every later step: checked at the
+   step's start and end before the pass (else the list is made again) and at its end after the pass's own moves
+   (else the pass is made again, listing the pairs of every tile that failed; at the third try, of every tile).
 3. Step bound: each listed pair whose distance d at ``x_in`` its features' reaches could close
    (``d <= reach_A + reach_B``, a feature's reach the largest of its vertices') bounds each of its vertices'
    displacement relative to u over the step to ``SAFE_FRACTION * d``; every other displacement is bounded by
@@ -68,6 +75,16 @@ from clothsim.geometry.motion import to_local
 from clothsim.geometry.proximity import point_triangle_closest, segment_segment_closest
 from clothsim.geometry.sdf import shape_sdf
 from clothsim.sim.contacts import friction_limited_push
+from clothsim.sim.flat_tiles import (
+    FLAT_LIMIT,
+    LIST_LIMIT,
+    FlatTiles,
+    common_flat_tile,
+    flat_tile_around,
+    grid_tiles,
+    tile_frames,
+    tiles_flat,
+)
 
 SAFE_FRACTION = 0.4  # < 1/2: the share of a pair's distance each of its vertices may move in a step
 SEARCH_CAP = 2.0  # the speed cap: at most SAFE_FRACTION * SEARCH_CAP mean rest edge lengths per step
@@ -100,6 +117,9 @@ class SelfCollisionWorkspace:
         self.bucket_offset = np.zeros(self.table_size + 1, dtype=np.int64)
         self.bucket_entry = np.zeros(triangle_count, dtype=np.int32)
         self.triangle_cell = np.zeros((triangle_count, 3), dtype=np.int64)
+        # the hash's entries' cells and boxes (lo, hi) in entry order, so that a bucket is read in one stream
+        self.entry_cell = np.zeros((triangle_count, 3), dtype=np.int64)
+        self.entry_box = np.zeros((triangle_count, 6))
         self.found = np.zeros((triangle_count, 16, 3), dtype=np.int32)
         self.found_distance = np.zeros((triangle_count, 16))
         self.count = np.zeros(triangle_count, dtype=np.int64)
@@ -123,6 +143,8 @@ class SelfCollisionWorkspace:
         self.chunk_vertex = np.zeros(0, dtype=np.int32)
         self.stamp = np.zeros((numba.config.NUMBA_NUM_THREADS, particle_count), dtype=np.int64)  # a row per thread
         self.listed, self.lists = False, 0
+        self.tiles: FlatTiles | None = None  # the cloth's flat tiles, found at the first step
+        self.tiles_used = False  # whether the list left some pair to a flat tile
         self.layer_offset, self.layer = None, None  # layer_neighbours of the cloth, found at the first list
         self.x_before = np.zeros((particle_count, 3))
         self.settle = np.zeros((particle_count, 3))  # the pass's moves that do not become velocity
@@ -133,6 +155,13 @@ class SelfCollisionWorkspace:
         self.contacts = 0
         self.pairs_found = 0
         self.capped = self.held = 0
+
+    def use_tiles(self, tiles: FlatTiles) -> None:
+        self.tiles = tiles
+        self.tile_flat = np.zeros(tiles.count, dtype=np.bool_)  # flat over the step (and at the list)
+        self.tile_used = np.zeros(tiles.count, dtype=np.bool_)  # the list left some pair to it
+        self.tile_every = np.ones(tiles.count, dtype=np.bool_)
+        self.tile_frame = np.zeros((tiles.count, 8))  # its frame at the step's start (flat_tiles.tile_frames)
 
     def reserve(self, pair_count: int) -> None:
         if pair_count > len(self.pairs):
@@ -172,25 +201,69 @@ def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorks
                   common: bool) -> int:  # fmt: skip
     """Steps 1-5 of the module docstring relative to ``work.move`` (the common move u, found here when ``common``,
     else kept); return how many particles the bound clamped."""
+    if work.tiles is None:
+        work.use_tiles(grid_tiles(model))
     chunks = -(-work.pairs_found // CHUNK_PAIRS)
     work.capped, expired, visits = _screen(
         x_in, x_out, work.x_listed, model.inv_mass, model.edges, work.listed, REPULSION_REACH * model.thickness,
         SAFE_FRACTION * SEARCH_CAP * model.mean_edge_length, work.margin, work.chunk_vertex_offset, work.chunk_vertex,
         work.chunk_slack[:chunks], common, work.move, work.drift_move, work.reach, work.drift,
     )  # fmt: skip
+    if not expired and work.tiles_used:  # the pairs the list left to flat tiles must be safe in this step too
+        expired = not _tiles_hold(model, work, work.tile_used, x_in, x_out, FLAT_LIMIT)
     if expired:  # a pair outside the list may have come within reach: list again
         _list_margins(work.reach, LIST_MARGIN, model.thickness, work.margin)
+        _tiles_hold(model, work, work.tile_every, x_in, x_out, LIST_LIMIT)
         _list_pairs(model, x_in, work)
         chunks = visits = -(-work.pairs_found // CHUNK_PAIRS)
     work.contacts = work.held = 0
+    for attempt in range(3):
+        moved = _bound_and_repel(model, x_in, x_out, work, chunks, visits)
+        if not (moved and work.tiles_used) or not tiles_flat(x_out, model.triangles, *work.tiles.members,
+                                                             work.tile_used, work.tile_frame, work.tile_flat,
+                                                             FLAT_LIMIT):  # fmt: skip
+            break
+        # the pass's own moves bent a tile the list relied on: list again relying only on the tiles it relied on
+        # that stayed flat (checked in this step's frames), at the last try on none, and make the pass again
+        x_out[:] = work.x_before
+        np.logical_and(work.tile_flat, work.tile_used, out=work.tile_flat)
+        if attempt == 1:
+            work.tile_flat[:] = False
+        _list_pairs(model, x_in, work)
+        chunks = visits = -(-work.pairs_found // CHUNK_PAIRS)
+    if not moved:
+        return 0
+    if dynamic:
+        _add_velocity_change(x_out, work.x_before, work.settle, dt, v_out)
+    work.held = int(np.count_nonzero(work.clamped))
+    return work.held
+
+
+def _tiles_hold(model, work: SelfCollisionWorkspace, which, x_in, x_out, limit: float) -> bool:
+    """Give the tiles in ``which`` their frames at x_in and clear those not flat to ``limit`` over the step
+    ``x_in -> x_out`` (``clothsim.sim.flat_tiles``); return whether none was cleared. Every tile, from
+    ``work.tile_every``, starts flat."""
+    if which is work.tile_every:
+        work.tile_flat[:] = True
+    members = work.tiles.members
+    tile_frames(x_in, model.triangles, *members, work.tiles.rest_area, which, work.tile_frame)
+    cleared = tiles_flat(x_in, model.triangles, *members, which, work.tile_frame, work.tile_flat, limit)
+    cleared += tiles_flat(x_out, model.triangles, *members, which, work.tile_frame, work.tile_flat, limit)
+    return cleared == 0
+
+
+def _bound_and_repel(model, x_in, x_out, work: SelfCollisionWorkspace, chunks: int, visits: int) -> bool:
+    """Steps 3-5 of the module docstring, but for the velocity change: return whether x_out was changed (its
+    state before is kept in ``work.x_before``)."""
+    work.contacts = 0
     if visits == 0 and work.capped == 0:
-        return 0  # the common case: no chunk of the list can matter, and no step outran the cap
+        return False  # the common case: no chunk of the list can matter, and no step outran the cap
     pairs = work.pairs[: work.pairs_found]
     near = _near_pairs(pairs, model.triangles, model.edges, x_in, work.list_distance, work.one_layer, work.drift,
                        work.reach, REPULSION_SPAN * model.thickness, work.chunk_vertex_offset, work.chunk_vertex,
                        work.chunk_slack[:chunks], work.distance, work.flag, work.chunk_start, work.near)  # fmt: skip
     if near == 0 and work.capped == 0:
-        return 0  # no pair could close or be repelled, and no step outran the cap: nothing to move
+        return False  # no pair could close or be repelled, and no step outran the cap: nothing to move
     work.x_before[:] = x_out
     work.settle[:] = 0.0
     move = work.move
@@ -210,10 +283,7 @@ def _bounded_pass(model, x_in, x_out, v_out, dt: float, work: SelfCollisionWorks
     else:
         _vertex_bounds(*bounds, False)  # unsettled: bound every pair the reaches could close
         _apply_bound(x_in, x_out, move, work.bound, work.clamped, work.settle)
-    if dynamic:
-        _add_velocity_change(x_out, work.x_before, work.settle, dt, v_out)
-    work.held = int(np.count_nonzero(work.clamped))
-    return work.held
+    return True
 
 
 @njit(cache=True)
@@ -239,11 +309,14 @@ def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
     cell = _triangle_boxes(x_in, model.triangles, work.margin, model.thickness, work.lo, work.hi,
                            work.sides)  # fmt: skip
     _bin_triangles(work.lo, work.hi, work.lo.min(axis=0), cell, work.table_size, work.triangle_cell,
-                   work.bucket_offset, work.bucket_entry)  # fmt: skip
+                   work.bucket_offset, work.bucket_entry, work.entry_cell, work.entry_box)  # fmt: skip
+    tiles = (work.tiles.grid, work.tiles.vertex_ij, work.tiles.triangle_ij, work.tile_flat, work.tile_used)
     while True:
+        work.tile_used[:] = False
         largest = _find_pairs(model.triangles, model.triangle_edges, model.edges, model.vertex_owner, model.edge_owner,
                               model.vertex_class, x_in, work.lo, work.hi, work.triangle_cell, work.table_size,
-                              work.bucket_offset, work.bucket_entry, work.margin, model.thickness, work.found,
+                              work.bucket_offset, work.bucket_entry, work.entry_cell, work.entry_box, work.margin,
+                              model.thickness, tiles, work.found,
                               work.found_distance, work.count)  # fmt: skip
         if largest <= work.found.shape[1]:
             break
@@ -260,6 +333,7 @@ def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
                     separation, work.one_layer)  # fmt: skip
     _chunk_the_list(work, model, total)
     work.pairs_found, work.listed = total, True
+    work.tiles_used = bool(work.tile_used.any())
     work.x_listed[:] = x_in
     work.lists += 1
 
@@ -511,8 +585,10 @@ def _cell_of(value, origin, cell):
 
 
 @njit(cache=True)
-def _bin_triangles(lo, hi, origin, cell, table_size, triangle_cell, bucket_offset, bucket_entry):
-    """Counting sort of the triangles into the hash buckets of the cells holding their boxes' centres."""
+def _bin_triangles(lo, hi, origin, cell, table_size, triangle_cell, bucket_offset, bucket_entry, entry_cell,
+                   entry_box):  # fmt: skip
+    """Counting sort of the triangles into the hash buckets of the cells holding their boxes' centres; each entry's
+    cell and box are copied into ``entry_cell`` and ``entry_box``."""
     bucket_offset[:] = 0
     for t in range(lo.shape[0]):
         for k in range(3):
@@ -522,17 +598,15 @@ def _bin_triangles(lo, hi, origin, cell, table_size, triangle_cell, bucket_offse
         bucket_offset[b + 1] += bucket_offset[b]
     for t in range(lo.shape[0]):
         b = _bucket(triangle_cell[t, 0], triangle_cell[t, 1], triangle_cell[t, 2], table_size)
-        bucket_entry[bucket_offset[b]] = t
+        at = bucket_offset[b]
+        bucket_entry[at] = t
+        for k in range(3):
+            entry_cell[at, k] = triangle_cell[t, k]
+            entry_box[at, k], entry_box[at, 3 + k] = lo[t, k], hi[t, k]
         bucket_offset[b] += 1
     for b in range(table_size, 0, -1):  # the fill advanced every start by its bucket's size: shift back
         bucket_offset[b] = bucket_offset[b - 1]
     bucket_offset[0] = 0
-
-
-@njit(cache=True, inline="always")
-def _boxes_overlap(lo, hi, t, u):
-    return (lo[t, 0] <= hi[u, 0] and lo[u, 0] <= hi[t, 0] and lo[t, 1] <= hi[u, 1] and lo[u, 1] <= hi[t, 1]
-            and lo[t, 2] <= hi[u, 2] and lo[u, 2] <= hi[t, 2])  # fmt: skip
 
 
 @njit(cache=True, inline="always")
@@ -558,11 +632,24 @@ def _edges_near(x, edges, e, f, reach):
 
 
 @njit(cache=True, inline="always")
+def _in_flat_tile(tiles, t, u):
+    """Whether triangles t and u lie in one flat tile (``tiles``: the grid, vertices' and triangles' grid
+    coordinates, flat and used tiles, as ``clothsim.sim.flat_tiles`` has them)."""
+    grid, _, ij, flat, used = tiles
+    if ij.shape[0] == 0:
+        return False
+    return flat_tile_around(grid, flat, used, min(ij[t, 0], ij[u, 0]), max(ij[t, 1], ij[u, 1]),
+                            min(ij[t, 2], ij[u, 2]), max(ij[t, 3], ij[u, 3]))  # fmt: skip
+
+
+@njit(cache=True, inline="always")
 def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, same, x, lo, hi, margin,
-                   thickness, out, out_distance, start, capacity):  # fmt: skip
+                   thickness, tiles, out, out_distance, start, capacity):  # fmt: skip
     """Count the feature pairs of triangles t and u that share no vertex (``same``: a stitched particle's class is
-    its vertex) and are within ``thickness`` plus both features' margins; store them and their distances [m] from
-    row ``start`` of out and out_distance."""
+    its vertex), lie in no common flat tile (``tiles``: ``_in_flat_tile``'s) and are within
+    ``thickness`` plus both features' margins; store them and their distances [m] from row ``start`` of out and
+    out_distance."""
+    grid, vertex_ij, _, flat, used = tiles
     found = 0
     for side in range(2):
         first, second = (t, u) if side == 0 else (u, t)
@@ -575,6 +662,8 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
             if not _point_near_box(x, v, lo, hi, second, _pad(margin, thickness, v)):
                 continue
             i1, i2, i3 = triangles[second, 0], triangles[second, 1], triangles[second, 2]
+            if common_flat_tile(grid, vertex_ij, flat, used, v, v, v, i1, i2, i3):
+                continue
             reach = thickness + margin[v] + max(margin[i1], margin[i2], margin[i3])
             d2 = point_triangle_closest(x[v, 0], x[v, 1], x[v, 2], x[i1, 0], x[i1, 1], x[i1, 2], x[i2, 0], x[i2, 1],
                                         x[i2, 2], x[i3, 0], x[i3, 1], x[i3, 2])[0]  # fmt: skip
@@ -600,6 +689,8 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
             if not _edges_near(x, edges, e, f, pad):
                 continue
             i0, i1, i2, i3 = edges[e, 0], edges[e, 1], edges[f, 0], edges[f, 1]
+            if common_flat_tile(grid, vertex_ij, flat, used, i0, i1, i1, i2, i3, i3):
+                continue
             reach = thickness + max(margin[i0], margin[i1]) + max(margin[i2], margin[i3])
             d2 = segment_segment_closest(x[i0, 0], x[i0, 1], x[i0, 2], x[i1, 0], x[i1, 1], x[i1, 2], x[i2, 0],
                                          x[i2, 1], x[i2, 2], x[i3, 0], x[i3, 1], x[i3, 2])[0]  # fmt: skip
@@ -614,7 +705,8 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
 
 @njit(cache=True, parallel=True)
 def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, same, x, lo, hi, triangle_cell,
-                table_size, bucket_offset, bucket_entry, margin, thickness, found, found_distance, count):  # fmt: skip
+                table_size, bucket_offset, bucket_entry, entry_cell, entry_box, margin, thickness, tiles, found,
+                found_distance, count):  # fmt: skip
     """Write the feature pairs of triangle t with the triangles after it whose boxes overlap into ``found[t]``.
 
     A box is no wider than a cell, so overlapping boxes have their centres in neighbouring cells.
@@ -631,13 +723,18 @@ def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, same
             i, j, k = triangle_cell[t, 0] + di, triangle_cell[t, 1] + dj, triangle_cell[t, 2] + dk
             b = _bucket(i, j, k, table_size)
             for entry in range(bucket_offset[b], bucket_offset[b + 1]):
-                u = np.int64(bucket_entry[entry])
-                if (neighbour == 13 and u <= t) or triangle_cell[u, 0] != i or triangle_cell[u, 1] != j or (
-                        triangle_cell[u, 2] != k):  # fmt: skip
+                if entry_cell[entry, 0] != i or entry_cell[entry, 1] != j or entry_cell[entry, 2] != k:
+                    continue  # another cell in the same bucket
+                box = entry_box[entry]
+                if (box[0] > hi[t, 0] or lo[t, 0] > box[3] or box[1] > hi[t, 1] or lo[t, 1] > box[4]
+                        or box[2] > hi[t, 2] or lo[t, 2] > box[5]):  # fmt: skip
                     continue
-                if _boxes_overlap(lo, hi, t, u):
+                u = np.int64(bucket_entry[entry])
+                if neighbour == 13 and u <= t:
+                    continue
+                if not _in_flat_tile(tiles, t, u):
                     total += _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, same,
-                                            x, lo, hi, margin, thickness, found[t], found_distance[t], total,
+                                            x, lo, hi, margin, thickness, tiles, found[t], found_distance[t], total,
                                             capacity)  # fmt: skip
         count[t] = total
     return count.max() if count.size else 0
