@@ -117,9 +117,6 @@ class SelfCollisionWorkspace:
         self.bucket_offset = np.zeros(self.table_size + 1, dtype=np.int64)
         self.bucket_entry = np.zeros(triangle_count, dtype=np.int32)
         self.triangle_cell = np.zeros((triangle_count, 3), dtype=np.int64)
-        # the hash's entries' cells and boxes (lo, hi) in entry order, so that a bucket is read in one stream
-        self.entry_cell = np.zeros((triangle_count, 3), dtype=np.int64)
-        self.entry_box = np.zeros((triangle_count, 6))
         self.found = np.zeros((triangle_count, 16, 3), dtype=np.int32)
         self.found_distance = np.zeros((triangle_count, 16))
         self.count = np.zeros(triangle_count, dtype=np.int64)
@@ -309,14 +306,13 @@ def _list_pairs(model, x_in, work: SelfCollisionWorkspace) -> None:
     cell = _triangle_boxes(x_in, model.triangles, work.margin, model.thickness, work.lo, work.hi,
                            work.sides)  # fmt: skip
     _bin_triangles(work.lo, work.hi, work.lo.min(axis=0), cell, work.table_size, work.triangle_cell,
-                   work.bucket_offset, work.bucket_entry, work.entry_cell, work.entry_box)  # fmt: skip
+                   work.bucket_offset, work.bucket_entry)  # fmt: skip
     tiles = (work.tiles.grid, work.tiles.vertex_ij, work.tiles.triangle_ij, work.tile_flat, work.tile_used)
     while True:
         work.tile_used[:] = False
         largest = _find_pairs(model.triangles, model.triangle_edges, model.edges, model.vertex_owner, model.edge_owner,
                               model.vertex_class, x_in, work.lo, work.hi, work.triangle_cell, work.table_size,
-                              work.bucket_offset, work.bucket_entry, work.entry_cell, work.entry_box, work.margin,
-                              model.thickness, tiles, work.found,
+                              work.bucket_offset, work.bucket_entry, work.margin, model.thickness, tiles, work.found,
                               work.found_distance, work.count)  # fmt: skip
         if largest <= work.found.shape[1]:
             break
@@ -585,10 +581,8 @@ def _cell_of(value, origin, cell):
 
 
 @njit(cache=True)
-def _bin_triangles(lo, hi, origin, cell, table_size, triangle_cell, bucket_offset, bucket_entry, entry_cell,
-                   entry_box):  # fmt: skip
-    """Counting sort of the triangles into the hash buckets of the cells holding their boxes' centres; each entry's
-    cell and box are copied into ``entry_cell`` and ``entry_box``."""
+def _bin_triangles(lo, hi, origin, cell, table_size, triangle_cell, bucket_offset, bucket_entry):
+    """Counting sort of the triangles into the hash buckets of the cells holding their boxes' centres."""
     bucket_offset[:] = 0
     for t in range(lo.shape[0]):
         for k in range(3):
@@ -598,15 +592,17 @@ def _bin_triangles(lo, hi, origin, cell, table_size, triangle_cell, bucket_offse
         bucket_offset[b + 1] += bucket_offset[b]
     for t in range(lo.shape[0]):
         b = _bucket(triangle_cell[t, 0], triangle_cell[t, 1], triangle_cell[t, 2], table_size)
-        at = bucket_offset[b]
-        bucket_entry[at] = t
-        for k in range(3):
-            entry_cell[at, k] = triangle_cell[t, k]
-            entry_box[at, k], entry_box[at, 3 + k] = lo[t, k], hi[t, k]
+        bucket_entry[bucket_offset[b]] = t
         bucket_offset[b] += 1
     for b in range(table_size, 0, -1):  # the fill advanced every start by its bucket's size: shift back
         bucket_offset[b] = bucket_offset[b - 1]
     bucket_offset[0] = 0
+
+
+@njit(cache=True, inline="always")
+def _boxes_overlap(lo, hi, t, u):
+    return (lo[t, 0] <= hi[u, 0] and lo[u, 0] <= hi[t, 0] and lo[t, 1] <= hi[u, 1] and lo[u, 1] <= hi[t, 1]
+            and lo[t, 2] <= hi[u, 2] and lo[u, 2] <= hi[t, 2])  # fmt: skip
 
 
 @njit(cache=True, inline="always")
@@ -705,8 +701,8 @@ def _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_ow
 
 @njit(cache=True, parallel=True)
 def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, same, x, lo, hi, triangle_cell,
-                table_size, bucket_offset, bucket_entry, entry_cell, entry_box, margin, thickness, tiles, found,
-                found_distance, count):  # fmt: skip
+                table_size, bucket_offset, bucket_entry, margin, thickness, tiles, found, found_distance,
+                count):  # fmt: skip
     """Write the feature pairs of triangle t with the triangles after it whose boxes overlap into ``found[t]``.
 
     A box is no wider than a cell, so overlapping boxes have their centres in neighbouring cells.
@@ -723,16 +719,11 @@ def _find_pairs(triangles, triangle_edges, edges, vertex_owner, edge_owner, same
             i, j, k = triangle_cell[t, 0] + di, triangle_cell[t, 1] + dj, triangle_cell[t, 2] + dk
             b = _bucket(i, j, k, table_size)
             for entry in range(bucket_offset[b], bucket_offset[b + 1]):
-                if entry_cell[entry, 0] != i or entry_cell[entry, 1] != j or entry_cell[entry, 2] != k:
-                    continue  # another cell in the same bucket
-                box = entry_box[entry]
-                if (box[0] > hi[t, 0] or lo[t, 0] > box[3] or box[1] > hi[t, 1] or lo[t, 1] > box[4]
-                        or box[2] > hi[t, 2] or lo[t, 2] > box[5]):  # fmt: skip
-                    continue
                 u = np.int64(bucket_entry[entry])
-                if neighbour == 13 and u <= t:
+                if (neighbour == 13 and u <= t) or triangle_cell[u, 0] != i or triangle_cell[u, 1] != j or (
+                        triangle_cell[u, 2] != k):  # fmt: skip
                     continue
-                if not _in_flat_tile(tiles, t, u):
+                if _boxes_overlap(lo, hi, t, u) and not _in_flat_tile(tiles, t, u):
                     total += _feature_pairs(t, u, triangles, triangle_edges, edges, vertex_owner, edge_owner, same,
                                             x, lo, hi, margin, thickness, tiles, found[t], found_distance[t], total,
                                             capacity)  # fmt: skip
