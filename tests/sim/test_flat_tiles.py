@@ -115,7 +115,9 @@ def test_no_two_vertices_of_a_flat_tile_come_closer_than_its_bound_along_the_ste
     assert checked >= 40  # enough flat tiles were tried
 
 
-def test_a_cloth_curved_at_rest_has_no_tiles():
+def test_a_cloth_curved_at_rest_or_coarse_next_to_its_thickness_has_no_tiles():
+    assert grid_tiles(grid_model(n=N, size=0.4)).count > 0  # 10 mm edges, 3 mm thick
+    assert grid_tiles(grid_model(n=N, size=0.5)).count == 0  # 12.8 mm edges: past FINE_EDGE thicknesses
     mesh = build_grid((10, 10), (0.1, 0.1), center=(0.0, 0.0, 0.5))
     x = mesh.x.copy()
     x[:, 2] += 0.1 * x[:, 0] ** 2

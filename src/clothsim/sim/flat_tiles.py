@@ -16,7 +16,10 @@ Two features of a tile that share no vertex are disjoint at rest, so at no time 
 and no vertex passes through a triangle of its own tile: the tile is one layer, whatever its curvature or
 speed. (The bound also keeps every triangle's orientation: det J_T > 0.)
 
-Only grid cloths (``Model.grid_resolution``, vertex ``i + nx j``) with a flat rest shape have tiles.
+Only grid cloths (``Model.grid_resolution``, vertex ``i + nx j``) with a flat rest shape have tiles, and only when
+they are fine next to their thickness (``FINE_EDGE``): a coarser cloth lists none of its own neighbours anyway,
+and tiles there would only change which of its moves the step bound sees (measured: backward Euler's landed
+32 x 32 drape took 10.3 Newton iterations a step with tiles, 8.3 without).
 """
 
 from dataclasses import dataclass
@@ -29,6 +32,9 @@ TILE_STRIDE = 6  # cells between the starts of neighbouring tiles
 FLAT_LIMIT = 0.75  # the largest ||J_T - R||_2 of a flat tile's triangles [-], below 1 with room for round-off
 LIST_LIMIT = 0.5  # the largest at a list: a tile is relied on only with room to bend before it stops being flat
 REST_FLATNESS = 1e-9  # a rest sheet whose points leave its plane by more than this share of its size has no tiles
+# tiles only where the cloth's own neighbours enter the self-collision list: its reach is at least three thicknesses,
+# the least gap between a coarser cloth's features that share no vertex (about 0.7 of an edge) is farther
+FINE_EDGE = 4.0  # a cloth has tiles when its mean rest edge is shorter than this many thicknesses
 
 
 @dataclass(frozen=True)
@@ -71,7 +77,8 @@ def no_tiles() -> FlatTiles:
 
 def grid_tiles(model) -> FlatTiles:
     """Return the flat tiles of ``model``'s cloth, or ``no_tiles()`` where it is not a grid flat at rest."""
-    if model.grid_resolution is None or model.triangle_count == 0:
+    if model.grid_resolution is None or model.triangle_count == 0 or model.mean_edge_length >= FINE_EDGE * (
+            model.thickness):  # fmt: skip
         return no_tiles()
     nx, ny = model.grid_resolution
     x = model.x_rest
