@@ -104,16 +104,19 @@ def grid_tiles(model) -> FlatTiles:
     # a triangle lies in the tiles whose vertex ranges hold all three of its vertices
     corner = vertex_ij[model.triangles]  # (triangles, 3, 2)
     low, high = corner.min(axis=1), corner.max(axis=1)
-    members = [[] for _ in range(tiles_i * tiles_j)]
-    for t in range(model.triangle_count):
-        for ti in range(low[t, 0] // TILE_STRIDE - 2, low[t, 0] // TILE_STRIDE + 1):
-            for tj in range(low[t, 1] // TILE_STRIDE - 2, low[t, 1] // TILE_STRIDE + 1):
-                if 0 <= ti < tiles_i and 0 <= tj < tiles_j and _holds(ti, low[t, 0], high[t, 0], nx) and _holds(
-                        tj, low[t, 1], high[t, 1], ny):  # fmt: skip
-                    members[ti + tiles_i * tj].append(t)
-    offset = np.zeros(len(members) + 1, dtype=np.int64)
-    np.cumsum([len(m) for m in members], out=offset[1:])
-    triangle = np.concatenate([np.asarray(m, dtype=np.int64) for m in members])
+    tile_of, member = [], []
+    for di in range(-2, 1):  # a tile holding a triangle starts at most two strides before it
+        for dj in range(-2, 1):
+            ti, tj = low[:, 0] // TILE_STRIDE + di, low[:, 1] // TILE_STRIDE + dj
+            holds = (ti >= 0) & (ti < tiles_i) & (tj >= 0) & (tj < tiles_j)
+            holds &= _holds(ti, low[:, 0], high[:, 0], nx) & _holds(tj, low[:, 1], high[:, 1], ny)
+            tile_of.append((ti + tiles_i * tj)[holds])
+            member.append(np.flatnonzero(holds))
+    tile_of, member = np.concatenate(tile_of), np.concatenate(member)
+    order = np.lexsort((member, tile_of))
+    offset = np.zeros(tiles_i * tiles_j + 1, dtype=np.int64)
+    np.cumsum(np.bincount(tile_of, minlength=tiles_i * tiles_j), out=offset[1:])
+    triangle = member[order].astype(np.int64)
     grid = np.array([TILE_STRIDE, TILE_CELLS, tiles_i, tiles_j, nx, ny], dtype=np.int64)
     bounds = np.stack([low[:, 0], high[:, 0], low[:, 1], high[:, 1]], axis=1).astype(np.int64)
     return FlatTiles(grid, vertex_ij.astype(np.int64), bounds, offset, triangle, np.linalg.inv(edges), area)
@@ -124,9 +127,9 @@ def _tiles_along(n: int) -> int:
     return max(1, -(-(n - 1 - TILE_CELLS) // TILE_STRIDE) + 1)
 
 
-def _holds(tile: int, low: int, high: int, n: int) -> bool:
-    """Whether the tile's vertex range along one axis holds [low, high]."""
-    return tile * TILE_STRIDE <= low and high <= min(tile * TILE_STRIDE + TILE_CELLS, n - 1)
+def _holds(tile: np.ndarray, low: np.ndarray, high: np.ndarray, n: int) -> np.ndarray:
+    """Whether each tile's vertex range along one axis holds [low, high]."""
+    return (tile * TILE_STRIDE <= low) & (high <= np.minimum(tile * TILE_STRIDE + TILE_CELLS, n - 1))
 
 
 @njit(cache=True, inline="always")
