@@ -240,6 +240,8 @@ def _tiles_hold(model, work: SelfCollisionWorkspace, which, x_in, x_out, limit: 
     """Give the tiles in ``which`` their frames at x_in and clear those not flat to ``limit`` over the step
     ``x_in -> x_out`` (``clothsim.sim.flat_tiles``); return whether none was cleared. Every tile, from
     ``work.tile_every``, starts flat."""
+    if work.tiles.count == 0:
+        return True
     if which is work.tile_every:
         work.tile_flat[:] = True
     members = work.tiles.members
