@@ -4,7 +4,8 @@ Prints, in one run: (1) steps/s of the default scene with the default solver (im
 N x N with self-collision off (the baseline) and on, the ratio, and the share of the step spent in collision,
 then the same with xpbd; (2) the same for the
 default scene as shipped (sphere) and the contact scenes (crumple: a heap, every layer in contact;
-torus_drop: a body and a heap), measured over their whole runs, with how often the pair list was made;
+torus_drop: a body and a heap), measured over their whole runs, with how often the pair list was made, and
+how many times longer a step takes with self-collision than without (off/on);
 (3) a strip finer than its thickness (1.1 mm edges, 3 mm) that never meets itself, off against on, and the
 largest distance between the two runs' final positions (zero: self-collision left it alone); (4) the table
 at 64 x 64 and 128 x 128 (box edges against the cloth's triangles): steps/s, collision share, triangles pushed
@@ -69,11 +70,12 @@ def main() -> None:
         off, _ = measure("sphere", [*size, "cloth.self_collision=false"], frames)
         on, share = measure("sphere", size, frames)
         print(f"{solver:>40s}{n:>5d}{off:>16,.1f}{on:>15,.1f}{on / off:>9.2f}{share:>18.0%}")
-    print("\nscene        steps/s   collision share   lists per 100 steps   (whole run)")
+    print("\nscene        steps/s   collision share   lists per 100 steps   off [steps/s]   off/on   (whole run)")
     for scene in ("sphere", "crumple", "torus_drop", "napkin_ball"):
         frames = load_scene(scene).output.frames - 1
         rate, share, lists, _ = measure_run(scene, [], frames)
-        print(f"{scene:<12s}{rate:>8,.0f}{share:>18.0%}{lists:>22.1f}")
+        off, _ = measure(scene, ["cloth.self_collision=false"], frames)
+        print(f"{scene:<12s}{rate:>8,.0f}{share:>18.0%}{lists:>22.1f}{off:>16,.0f}{off / rate:>9.2f}")
     off, _, _, alone = measure_run(fine_strip(False, 29), [], 29)
     on, share, lists, state = measure_run(fine_strip(True, 29), [], 29)
     gap = float(np.abs(state.x - alone.x).max())
