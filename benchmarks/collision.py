@@ -11,13 +11,15 @@ largest distance between the two runs' final positions (zero: self-collision lef
 at 64 x 64 and 128 x 128 (box edges against the cloth's triangles): steps/s, collision share, triangles pushed
 off an edge at a frame's last step (mean), and the most box edges crossing the cloth in any frame (exact test; zero);
 (5) the default scene with the default solver and model once the cloth has landed (frames 21-50), self-collision
-off and on, with Newton's iterations per step.
+off and on, with Newton's iterations per step; (6) the drape of ``accuracy.py`` (1 m cotton over a sphere) at
+128 x 128 with the default solver as it falls onto the sphere (frames 2-12), off and on.
 Run: ``.venv/bin/python benchmarks/collision.py``.
 """
 
 import time
 
 import numpy as np
+from accuracy import drape_scene
 
 from clothsim.io.scene import load_scene, validate_scene
 from clothsim.run import build_simulation
@@ -35,7 +37,7 @@ def fine_strip(self_collision: bool, frames: int) -> dict:
     }  # fmt: skip
 
 
-def measure(scene: str, overrides: list[str], frames: int) -> tuple[float, float]:
+def measure(scene: str | dict, overrides: list[str], frames: int) -> tuple[float, float]:
     """Return (steps/s, share of the step spent in collision) over ``frames`` frames after the first."""
     rate, share, _, _ = measure_run(scene, overrides, frames)
     return rate, share
@@ -87,6 +89,18 @@ def main() -> None:
     print("\nlanded drape, implicit_euler, frames 21-50   off [steps/s]   on [steps/s]   on/off   Newton iterations")
     (off, off_sweeps), (on, on_sweeps) = landed_drape(False), landed_drape(True)
     print(f"{'':>42s}{off:>16.2f}{on:>15.2f}{on / off:>9.2f}{off_sweeps:>11.2f} / {on_sweeps:.2f}")
+    print("\ncotton drape 128 x 128, implicit_euler, frames 2-12   off [steps/s]   on [steps/s]   on/off")
+    off, _ = measure(cotton_drape(128, False, 11), [], 11)
+    on, _ = measure(cotton_drape(128, True, 11), [], 11)
+    print(f"{'':>50s}{off:>16.2f}{on:>15.2f}{on / off:>9.2f}")
+
+
+def cotton_drape(n: int, self_collision: bool, frames: int) -> dict:
+    """``accuracy.py``'s drape at n x n under the default solver, ``frames + 1`` frames."""
+    scene = drape_scene(n, {"name": "implicit_euler"})
+    scene["cloth"]["self_collision"] = self_collision
+    scene["output"]["frames"] = frames + 1
+    return scene
 
 
 def landed_drape(self_collision: bool, *, landed: int = 20, frames: int = 30) -> tuple[float, float]:
