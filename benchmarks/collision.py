@@ -89,15 +89,15 @@ def main() -> None:
     print("\nlanded drape, implicit_euler, frames 21-50   off [steps/s]   on [steps/s]   on/off   Newton iterations")
     (off, off_sweeps), (on, on_sweeps) = landed_drape(False), landed_drape(True)
     print(f"{'':>42s}{off:>16.2f}{on:>15.2f}{on / off:>9.2f}{off_sweeps:>11.2f} / {on_sweeps:.2f}")
-    print("\ncotton drape 128 x 128, implicit_euler, frames 2-12   off [steps/s]   on [steps/s]   on/off")
+    print("\ncotton drape 128 x 128, default solver, frames 2-12   off [steps/s]   on [steps/s]   on/off")
     off, _ = measure(cotton_drape(128, False, 11), [], 11)
     on, _ = measure(cotton_drape(128, True, 11), [], 11)
     print(f"{'':>50s}{off:>16.2f}{on:>15.2f}{on / off:>9.2f}")
 
 
 def cotton_drape(n: int, self_collision: bool, frames: int) -> dict:
-    """``accuracy.py``'s drape at n x n under the default solver, ``frames + 1`` frames."""
-    scene = drape_scene(n, {"name": "implicit_euler"})
+    """``accuracy.py``'s drape at n x n with the solver's defaults, ``frames + 1`` frames."""
+    scene = drape_scene(n, {})
     scene["cloth"]["self_collision"] = self_collision
     scene["output"]["frames"] = frames + 1
     return scene
