@@ -12,15 +12,19 @@ at 64 x 64 and 128 x 128 (box edges against the cloth's triangles): steps/s, col
 off an edge at a frame's last step (mean), and the most box edges crossing the cloth in any frame (exact test; zero);
 (5) the default scene with the default solver and model once the cloth has landed (frames 21-50), self-collision
 off and on, with Newton's iterations per step; (6) the drape of ``accuracy.py`` (1 m cotton over a sphere) at
-128 x 128 with the default solver as it falls onto the sphere (frames 2-12), off and on.
+128 x 128 with the default solver as it falls onto the sphere (frames 2-12), off and on; (7) the repulsion alone on
+crumple's heap at 32 x 32 and 64 x 64: the same steps' pairs swept in one thread and in all (same result, by the
+slabs' construction), best of five.
 Run: ``.venv/bin/python benchmarks/collision.py``.
 """
 
 import time
 
+import numba
 import numpy as np
 from accuracy import drape_scene
 
+import clothsim.sim.self_collision as self_collision
 from clothsim.io.scene import load_scene, validate_scene
 from clothsim.run import build_simulation
 from clothsim.sim.feature_contact import count_feature_crossings
@@ -93,6 +97,43 @@ def main() -> None:
     off, _ = measure(cotton_drape(128, False, 11), [], 11)
     on, _ = measure(cotton_drape(128, True, 11), [], 11)
     print(f"{'':>50s}{off:>16.2f}{on:>15.2f}{on / off:>9.2f}")
+    print("\ncrumple's repulsion, last 60 steps of 45 frames   contacts   one thread [us]   all threads   speed-up")
+    for n in (32, 64):
+        contacts, one, every = repulsion_threads(n)
+        print(f"{n:>3d} x {n:<42d}{contacts:>11,d}{one:>18,.0f}{every:>14,.0f}{one / every:>11.2f}")
+
+
+def repulsion_threads(n: int, frames: int = 45, calls: int = 60) -> tuple[int, float, float]:
+    """Return (contacts at the last call, microseconds a call in one thread, in all threads) of ``_repel`` on the
+    inputs of its last ``calls`` calls in crumple at n x n over ``frames`` frames, each timed from copies, best of 5."""
+    repel, captured = self_collision._repel, []
+
+    def capture(*args):
+        captured.append([np.array(a) if isinstance(a, np.ndarray) else a for a in args])
+        del captured[:-calls]
+        return repel(*args)
+
+    self_collision._repel = capture
+    try:
+        sim = build_simulation(load_scene("crumple", [f"cloth.resolution=[{n}, {n}]", f"output.frames={frames}"]))
+        for _ in simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
+                          frame_count=frames):  # fmt: skip
+            pass
+    finally:
+        self_collision._repel = repel
+    threads, best, contacts = numba.get_num_threads(), {}, 0
+    for _ in range(5):
+        for count in (1, threads):
+            numba.set_num_threads(count)
+            wall = 0.0
+            for args in captured:
+                copies = [np.array(a) if isinstance(a, np.ndarray) else a for a in args]
+                start = time.perf_counter()
+                contacts = repel(*copies)
+                wall += time.perf_counter() - start
+            best[count] = min(best.get(count, np.inf), wall / len(captured))
+    numba.set_num_threads(threads)
+    return contacts, 1e6 * best[1], 1e6 * best[threads]
 
 
 def cotton_drape(n: int, self_collision: bool, frames: int) -> dict:

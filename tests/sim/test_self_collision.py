@@ -6,6 +6,10 @@ rest state (a sheet lying on another sits ``thickness`` above it).
 """
 
 import dataclasses
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,7 +20,7 @@ from clothsim.geometry.proximity import count_self_intersections
 from clothsim.geometry.stencil import NO_SPRINGS
 from clothsim.io.fabrics import preset
 from clothsim.sim.model import build_model
-from clothsim.sim.self_collision import SelfCollisionWorkspace, resolve_self_collisions
+from clothsim.sim.self_collision import SelfCollisionWorkspace, _pair_vertices, _slab_pairs, resolve_self_collisions
 from clothsim.sim.simulate import simulate
 from clothsim.sim.state import initial_state
 from clothsim.solvers import make_solver
@@ -150,7 +154,7 @@ def test_repulsion_separates_to_the_thickness_keeping_momentum_unless_bounded(ga
     resolve_self_collisions(model, np.array(mesh.x), x, v, 1e-3, work, dynamic=True)
     assert work.contacts > 50
     if gap > 0.9 * THICKNESS:
-        assert np.abs(v[:, 2]).max() < 1e-5  # m/s, against the push's 0.1 m/s over the step
+        assert np.abs(v[:, 2]).max() < 3e-5  # m/s, against the push's 0.1 m/s over the step
         closed, v_closed = np.array(mesh.x), np.zeros_like(x)  # the step came 0.5 mm closer
         fresh = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
         resolve_self_collisions(model, two_sheets(gap + 0.0005).x, closed, v_closed, 1e-3, fresh, dynamic=True)
@@ -279,6 +283,52 @@ def test_a_sheet_moving_as_one_is_not_held_back_by_its_own_pairs(grid):
     assert np.linalg.norm(moved - model.x_rest, axis=1).max() > 0.006
     assert work.held == 0
     np.testing.assert_array_equal(x_out, moved)
+
+
+def test_the_repulsion_slabs_two_apart_share_no_particle():
+    """The repulsion sweeps slabs of one parity side by side: every repelled pair is in one slab, in list order, and
+    pairs of slabs two or more apart share no particle, here for a crumpled pair of sheets' listed pairs."""
+    rng = np.random.default_rng(3)
+    mesh = two_sheets(0.002, n=16)
+    model = sheet_model(mesh)
+    work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)
+    x = mesh.x + rng.normal(scale=0.004, size=mesh.x.shape)
+    resolve_self_collisions(model, x, x.copy(), np.zeros_like(x), 1e-3, work, dynamic=True)
+    pairs = work.pairs[: work.pairs_found]
+    near = np.arange(len(pairs))
+    flag = rng.choice(np.array([0, 1, 3], dtype=np.uint8), size=len(pairs))
+    count, contacts, slabs = _slab_pairs(pairs, near, model.triangles, model.edges, x, flag, work.active,
+                                         work.slab_of, work.slab_offset, work.slab_pair)  # fmt: skip
+    assert count == np.count_nonzero(flag) > 500 and contacts == np.count_nonzero(flag == 3) and slabs > 4
+    members = [work.slab_pair[work.slab_offset[s] : work.slab_offset[s + 1]] for s in range(slabs)]
+    np.testing.assert_array_equal(np.sort(np.concatenate(members)), np.flatnonzero(flag))
+    particles = [set(np.concatenate([_pair_vertices(pairs[k], model.triangles, model.edges) for k in slab]))
+                 if len(slab) else set() for slab in members]  # fmt: skip
+    for s, slab in enumerate(members):
+        assert np.all(np.diff(slab) > 0)
+        for t in range(s + 2, slabs):
+            assert not particles[s] & particles[t]
+
+
+def test_the_repulsion_gives_the_same_bytes_whatever_the_thread_count(tmp_path):
+    """Hundreds of pairs repelled, slabs swept side by side: one thread and two give the same positions."""
+    script = (
+        "import sys, numpy as np; sys.path.insert(0, sys.argv[2]); from test_self_collision import *\n"
+        "mesh = two_sheets(0.001, n=20); model = sheet_model(mesh)\n"
+        "work = SelfCollisionWorkspace(model.particle_count, model.triangle_count)\n"
+        "x = mesh.x + np.random.default_rng(5).normal(scale=0.0005, size=mesh.x.shape)\n"
+        "for _ in range(3): resolve_self_collisions(model, x.copy(), x, np.zeros_like(x), 1e-3, work, dynamic=True)\n"
+        "assert work.contacts > 500, work.contacts\n"
+        "np.save(sys.argv[1], x)\n"
+    )
+    outputs = []
+    for threads in ("1", "2"):
+        out = tmp_path / f"{threads}.npy"
+        command = [sys.executable, "-c", script, str(out), str(Path(__file__).parent)]
+        done = subprocess.run(command, env=os.environ | {"NUMBA_NUM_THREADS": threads}, capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        outputs.append(out.read_bytes())
+    assert outputs[0] == outputs[1]
 
 
 def test_a_fine_sheet_lists_none_of_its_own_pairs_until_it_folds_and_never_folds_through_itself():

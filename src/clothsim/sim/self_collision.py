@@ -44,7 +44,9 @@ After a solver's step from ``x_in`` to ``x_out`` (``resolve_self_collisions``):
    the bound has shortened some (step 5), so the pairs are checked again after it, up to ``SETTLE_ROUNDS``
    times; a pass still unsettled then bounds every pair the reaches could close, as above.
 4. Repulsion: pairs closer than ``thickness`` at ``x_out`` are pushed apart along the line between
-   their closest points to ``thickness`` (Gauss-Seidel, ``SELF_ITERATIONS`` sweeps), with weights
+   their closest points to ``thickness`` (Gauss-Seidel, ``SELF_ITERATIONS`` sweeps; in slabs across the cloth whose
+   pairs share no particle with those two slabs away, so the even slabs are swept side by side, then the odd ones,
+   and the result is the same whatever the threads: ``_slab_pairs``), with weights
    ``c_k`` (1 and minus the barycentric weights, or the edges' ``1 - s, s, -(1 - t), -t``) that sum
    to zero, so linear momentum is kept; Coulomb friction removes up to ``friction`` times the push
    from the pair's relative tangential motion over the step. Pairs of one layer are not pushed: their
@@ -95,6 +97,8 @@ REPULSION_SPAN = 1.5  # pairs closer than this many thicknesses at a step's end 
 REST_SEPARATION = 2.0  # joined pairs closer than this many thicknesses at rest are one layer: not repelled
 SETTLE_ROUNDS = 4  # re-checks after a clamp before every pair the reaches could close is bounded
 CHUNK_PAIRS = 2048  # pairs per chunk of the list: a chunk far from mattering is settled by its vertices alone
+REPULSION_SLABS = 4096  # the most slabs the repulsion's pairs are sorted into (``_slab_pairs``)
+PARALLEL_REPULSION = 512  # repelled pairs from which slabs are swept side by side (fewer: a launch costs more)
 PAIR_VERTEX_TRIANGLE = 0
 PAIR_EDGE_EDGE = 1
 
@@ -124,6 +128,9 @@ class SelfCollisionWorkspace:
         self.pairs = np.zeros((4 * triangle_count, 3), dtype=np.int32)
         self.distance = np.zeros(4 * triangle_count)
         self.active = np.zeros(4 * triangle_count, dtype=np.int64)
+        self.slab_of = np.zeros(4 * triangle_count, dtype=np.int64)
+        self.slab_pair = np.zeros(4 * triangle_count, dtype=np.int64)
+        self.slab_offset = np.zeros(REPULSION_SLABS + 1, dtype=np.int64)
         self.bound = np.zeros(particle_count)
         self.partial_bound = np.zeros((numba.config.NUMBA_NUM_THREADS, particle_count))  # a row per thread
         self.reach = np.zeros(particle_count)
@@ -170,6 +177,8 @@ class SelfCollisionWorkspace:
             self.near = np.zeros(size, dtype=np.int64)
             self.flag = np.zeros(size, dtype=np.uint8)
             self.active = np.zeros(size, dtype=np.int64)
+            self.slab_of = np.zeros(size, dtype=np.int64)
+            self.slab_pair = np.zeros(size, dtype=np.int64)
 
 
 def resolve_self_collisions(
@@ -271,7 +280,8 @@ def _bound_and_repel(model, x_in, x_out, work: SelfCollisionWorkspace, chunks: i
     work.bound[:] = work.reach
     _vertex_bounds(*bounds, True)
     work.contacts = _repel(pairs, work.near[:near], model.triangles, model.edges, x_in, x_out, model.inv_mass,
-                           model.thickness, model.self_friction, work.one_layer, work.active, work.settle)  # fmt: skip
+                           model.thickness, model.self_friction, work.one_layer, work.flag, work.active, work.slab_of,
+                           work.slab_offset, work.slab_pair, work.settle)  # fmt: skip
     work.clamped[:] = False
     _apply_bound(x_in, x_out, move, work.bound, work.clamped, work.settle)
     # a clamp changes its vertex's move, so pairs that moved as one may not any more: check them again
@@ -885,56 +895,128 @@ def _vertex_bounds(pairs, near, triangles, edges, x_in, x_out, distance, reach, 
     return fell
 
 
-@njit(cache=True)
-def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction, one_layer, active, settle):
+@njit(cache=True, parallel=True)
+def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction, one_layer, flag, active, slab_of,
+           slab_offset, slab_pair, settle):  # fmt: skip
     """Push near pairs closer than ``thickness`` apart, with friction (module docstring); return how many were.
 
-    Pairs of one layer (``one_layer``, ``_mark_one_layer``) are skipped.
+    Pairs of one layer (``one_layer``, ``_mark_one_layer``) are skipped. The Gauss-Seidel sweeps run slab by slab
+    (``_slab_pairs``): the even slabs side by side, then the odd ones, so the result does not depend on the threads.
+    ``flag``, ``active`` and ``slab_of`` are scratch.
     """
-    # the pairs near enough to matter; later sweeps visit only those
-    count = 0
-    contacts = 0
     span2 = (REPULSION_SPAN * thickness) ** 2
-    for k in near:
-        if one_layer[k]:
-            continue
-        d2 = _stencil(pairs[k], triangles, edges, x)[8]
-        if d2 < span2:
-            active[count] = k
-            count += 1
-            contacts += d2 < thickness * thickness
+    for a in prange(near.shape[0]):  # 1: nearer than the span at x and not of one layer, 3: a contact too
+        k = near[a]
+        flag[k] = 0
+        if not one_layer[k]:
+            d2 = _stencil(pairs[k], triangles, edges, x)[8]
+            flag[k] = (1 if d2 < span2 else 0) + (2 if d2 < thickness * thickness else 0)
+    count, contacts, slabs = _slab_pairs(pairs, near, triangles, edges, x, flag, active, slab_of, slab_offset,
+                                         slab_pair)  # fmt: skip
     for _ in range(SELF_ITERATIONS):
-        for a in range(count):
-            i0, i1, i2, i3, c0, c1, c2, c3, d2 = _stencil(pairs[active[a]], triangles, edges, x)
-            if d2 >= thickness * thickness or d2 == 0.0:
-                continue
-            w0, w1, w2, w3 = inv_mass[i0], inv_mass[i1], inv_mass[i2], inv_mass[i3]
-            weight = c0 * c0 * w0 + c1 * c1 * w1 + c2 * c2 * w2 + c3 * c3 * w3
-            if weight == 0.0:
-                continue
-            d = np.sqrt(d2)
-            gx = c0 * x[i0, 0] + c1 * x[i1, 0] + c2 * x[i2, 0] + c3 * x[i3, 0]
-            gy = c0 * x[i0, 1] + c1 * x[i1, 1] + c2 * x[i2, 1] + c3 * x[i3, 1]
-            gz = c0 * x[i0, 2] + c1 * x[i1, 2] + c2 * x[i2, 2] + c3 * x[i3, 2]
-            nx, ny, nz = gx / d, gy / d, gz / d
-            push = thickness - d
-            # relative motion of the two closest points over the step: friction takes from its tangential part
-            ux = uy = uz = 0.0
-            for i, c in ((i0, c0), (i1, c1), (i2, c2), (i3, c3)):
-                ux += c * (x[i, 0] - x_in[i, 0])
-                uy += c * (x[i, 1] - x_in[i, 1])
-                uz += c * (x[i, 2] - x_in[i, 2])
-            sx, sy, sz = friction_limited_push(push, nx, ny, nz, ux, uy, uz, friction, weight)
-            # the push beyond this step's approach undoes an overlap the pair already had: a move, not a velocity
-            overlap = (push - min(push, max(0.0, -(ux * nx + uy * ny + uz * nz)))) / weight
-            for i, c, w in ((i0, c0, w0), (i1, c1, w1), (i2, c2, w2), (i3, c3, w3)):
-                x[i, 0] += c * w * sx
-                x[i, 1] += c * w * sy
-                x[i, 2] += c * w * sz
-                settle[i, 0] += c * w * overlap * nx
-                settle[i, 1] += c * w * overlap * ny
-                settle[i, 2] += c * w * overlap * nz
+        for parity in range(2):
+            if count >= PARALLEL_REPULSION:
+                for j in prange((slabs - parity + 1) // 2):
+                    _sweep_slab(pairs, slab_pair, slab_offset, parity + 2 * j, triangles, edges, x_in, x, inv_mass,
+                                thickness, friction, settle)  # fmt: skip
+            else:  # the same sweep in one thread: a parallel launch costs more than a few hundred pairs
+                for s in range(parity, slabs, 2):
+                    _sweep_slab(pairs, slab_pair, slab_offset, s, triangles, edges, x_in, x, inv_mass, thickness,
+                                friction, settle)  # fmt: skip
     return contacts
+
+
+@njit(cache=True, inline="always")
+def _slab_pairs(pairs, near, triangles, edges, x, flag, active, slab_of, slab_offset, slab_pair):
+    """Sort the flagged near pairs (in list order) into slabs across the axis along which they spread most; return
+    ``(pairs, contacts, slabs)``. Slab s holds the pairs whose least coordinate along it lies in
+    ``[s w, (s + 1) w)`` from the least one, ``w`` at least the widest pair's extent: a pair of slab s has its
+    particles in ``[s w, (s + 2) w)``, so the pairs of slabs two apart share no particle (each has one position).
+    ``slab_pair[slab_offset[s]:slab_offset[s + 1]]`` are slab s's pairs, in list order."""
+    count = contacts = 0
+    lowest, highest, widest = np.full(3, np.inf), np.full(3, -np.inf), np.zeros(3)
+    for k in near:
+        if flag[k] == 0:
+            continue
+        active[count] = k
+        count += 1
+        contacts += flag[k] == 3
+        vertices = _pair_vertices(pairs[k], triangles, edges)
+        for axis in range(3):
+            low, high = np.inf, -np.inf
+            for i in vertices:
+                low, high = min(low, x[i, axis]), max(high, x[i, axis])
+            lowest[axis], highest[axis] = min(lowest[axis], low), max(highest[axis], high)
+            widest[axis] = max(widest[axis], high - low)
+    if count == 0:
+        return 0, 0, 0
+    most = slab_offset.shape[0] - 1
+    axis, slabs, width = 0, 0, 0.0
+    for a in range(3):
+        # as many slabs as the spread holds pair widths, at most ``most`` (then wider slabs)
+        w = max(widest[a] * (1.0 + 1e-9) + 1e-12, (highest[a] - lowest[a]) / (most - 1))
+        n = int((highest[a] - lowest[a]) / w) + 1
+        if n > slabs:
+            axis, slabs, width = a, n, w
+    slab_offset[: slabs + 1] = 0
+    for entry in range(count):
+        vertices = _pair_vertices(pairs[active[entry]], triangles, edges)
+        low = np.inf
+        for i in vertices:
+            low = min(low, x[i, axis])
+        slab_of[entry] = min(int((low - lowest[axis]) / width), slabs - 1)
+        slab_offset[slab_of[entry] + 1] += 1
+    for s in range(slabs):
+        slab_offset[s + 1] += slab_offset[s]
+    for entry in range(count):  # a stable counting sort: slab_offset[s] runs from slab s's start to its end
+        s = slab_of[entry]
+        slab_pair[slab_offset[s]] = active[entry]
+        slab_offset[s] += 1
+    for s in range(slabs, 0, -1):
+        slab_offset[s] = slab_offset[s - 1]
+    slab_offset[0] = 0
+    return count, contacts, slabs
+
+
+@njit(cache=True, inline="always")
+def _sweep_slab(pairs, slab_pair, slab_offset, s, triangles, edges, x_in, x, inv_mass, thickness, friction, settle):
+    """Push slab s's pairs (``_slab_pairs``) in list order."""
+    for entry in range(slab_offset[s], slab_offset[s + 1]):
+        _push(pairs[slab_pair[entry]], triangles, edges, x_in, x, inv_mass, thickness, friction, settle)
+
+
+@njit(cache=True, inline="always")
+def _push(pair, triangles, edges, x_in, x, inv_mass, thickness, friction, settle):
+    """Push one pair closer than ``thickness`` apart along the line between its closest points, with friction."""
+    i0, i1, i2, i3, c0, c1, c2, c3, d2 = _stencil(pair, triangles, edges, x)
+    if d2 >= thickness * thickness or d2 == 0.0:
+        return
+    w0, w1, w2, w3 = inv_mass[i0], inv_mass[i1], inv_mass[i2], inv_mass[i3]
+    weight = c0 * c0 * w0 + c1 * c1 * w1 + c2 * c2 * w2 + c3 * c3 * w3
+    if weight == 0.0:
+        return
+    d = np.sqrt(d2)
+    gx = c0 * x[i0, 0] + c1 * x[i1, 0] + c2 * x[i2, 0] + c3 * x[i3, 0]
+    gy = c0 * x[i0, 1] + c1 * x[i1, 1] + c2 * x[i2, 1] + c3 * x[i3, 1]
+    gz = c0 * x[i0, 2] + c1 * x[i1, 2] + c2 * x[i2, 2] + c3 * x[i3, 2]
+    nx, ny, nz = gx / d, gy / d, gz / d
+    push = thickness - d
+    # relative motion of the two closest points over the step: friction takes from its tangential part
+    ux = uy = uz = 0.0
+    for i, c in ((i0, c0), (i1, c1), (i2, c2), (i3, c3)):
+        ux += c * (x[i, 0] - x_in[i, 0])
+        uy += c * (x[i, 1] - x_in[i, 1])
+        uz += c * (x[i, 2] - x_in[i, 2])
+    sx, sy, sz = friction_limited_push(push, nx, ny, nz, ux, uy, uz, friction, weight)
+    # the push beyond this step's approach undoes an overlap the pair already had: a move, not a velocity
+    overlap = (push - min(push, max(0.0, -(ux * nx + uy * ny + uz * nz)))) / weight
+    for i, c, w in ((i0, c0, w0), (i1, c1, w1), (i2, c2, w2), (i3, c3, w3)):
+        x[i, 0] += c * w * sx
+        x[i, 1] += c * w * sy
+        x[i, 2] += c * w * sz
+        settle[i, 0] += c * w * overlap * nx
+        settle[i, 1] += c * w * overlap * ny
+        settle[i, 2] += c * w * overlap * nz
 
 
 @njit(cache=True, parallel=True)
