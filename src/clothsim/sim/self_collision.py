@@ -929,42 +929,36 @@ def _repel(pairs, near, triangles, edges, x_in, x, inv_mass, thickness, friction
 @njit(cache=True, inline="always")
 def _slab_pairs(pairs, near, triangles, edges, x, flag, active, slab_of, slab_offset, slab_pair):
     """Sort the flagged near pairs (in list order) into slabs across the axis along which they spread most; return
-    ``(pairs, contacts, slabs)``. Slab s holds the pairs whose least coordinate along it lies in
-    ``[s w, (s + 1) w)`` from the least one, ``w`` at least the widest pair's extent: a pair of slab s has its
-    particles in ``[s w, (s + 2) w)``, so the pairs of slabs two apart share no particle (each has one position).
+    how many pairs were flagged, how many of them are contacts (flag 3), and how many slabs.
+
+    Slab s holds the pairs whose least coordinate along the axis lies in ``[s w, (s + 1) w)`` from the least one,
+    ``w`` at least the widest pair's extent: a pair of slab s has its particles in ``[s w, (s + 2) w)``, so the
+    pairs of slabs two apart share no particle (each has one position).
     ``slab_pair[slab_offset[s]:slab_offset[s + 1]]`` are slab s's pairs, in list order."""
     count = contacts = 0
-    lowest, highest, widest = np.full(3, np.inf), np.full(3, -np.inf), np.zeros(3)
     for k in near:
-        if flag[k] == 0:
-            continue
-        active[count] = k
-        count += 1
-        contacts += flag[k] == 3
-        vertices = _pair_vertices(pairs[k], triangles, edges)
-        for axis in range(3):
-            low, high = np.inf, -np.inf
-            for i in vertices:
-                low, high = min(low, x[i, axis]), max(high, x[i, axis])
-            lowest[axis], highest[axis] = min(lowest[axis], low), max(highest[axis], high)
-            widest[axis] = max(widest[axis], high - low)
+        if flag[k] != 0:
+            active[count] = k
+            count += 1
+            contacts += flag[k] == 3
     if count == 0:
         return 0, 0, 0
     most = slab_offset.shape[0] - 1
-    axis, slabs, width = 0, 0, 0.0
+    axis, slabs, width, origin = 0, 0, 0.0, 0.0
     for a in range(3):
+        lowest, highest, widest = np.inf, -np.inf, 0.0
+        for entry in range(count):
+            low, high = _pair_extent(pairs[active[entry]], triangles, edges, x, a)
+            lowest, highest, widest = min(lowest, low), max(highest, high), max(widest, high - low)
         # as many slabs as the spread holds pair widths, at most ``most`` (then wider slabs)
-        w = max(widest[a] * (1.0 + 1e-9) + 1e-12, (highest[a] - lowest[a]) / (most - 1))
-        n = int((highest[a] - lowest[a]) / w) + 1
+        w = max(widest * (1.0 + 1e-9) + 1e-12, (highest - lowest) / (most - 1))
+        n = int((highest - lowest) / w) + 1
         if n > slabs:
-            axis, slabs, width = a, n, w
+            axis, slabs, width, origin = a, n, w, lowest
     slab_offset[: slabs + 1] = 0
     for entry in range(count):
-        vertices = _pair_vertices(pairs[active[entry]], triangles, edges)
-        low = np.inf
-        for i in vertices:
-            low = min(low, x[i, axis])
-        slab_of[entry] = min(int((low - lowest[axis]) / width), slabs - 1)
+        low = _pair_extent(pairs[active[entry]], triangles, edges, x, axis)[0]
+        slab_of[entry] = min(int((low - origin) / width), slabs - 1)
         slab_offset[slab_of[entry] + 1] += 1
     for s in range(slabs):
         slab_offset[s + 1] += slab_offset[s]
@@ -976,6 +970,15 @@ def _slab_pairs(pairs, near, triangles, edges, x, flag, active, slab_of, slab_of
         slab_offset[s] = slab_offset[s - 1]
     slab_offset[0] = 0
     return count, contacts, slabs
+
+
+@njit(cache=True, inline="always")
+def _pair_extent(pair, triangles, edges, x, axis):
+    """The least and largest coordinate [m] of the pair's particles along ``axis``."""
+    low, high = np.inf, -np.inf
+    for i in _pair_vertices(pair, triangles, edges):
+        low, high = min(low, x[i, axis]), max(high, x[i, axis])
+    return low, high
 
 
 @njit(cache=True, inline="always")
