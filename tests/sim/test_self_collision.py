@@ -311,7 +311,7 @@ def test_the_repulsion_slabs_two_apart_share_no_particle():
 
 
 def test_the_repulsion_gives_the_same_bytes_whatever_the_thread_count(tmp_path):
-    """Hundreds of pairs repelled, slabs swept side by side: one thread and two give the same positions."""
+    """Thousands of contacts repelled, slabs swept side by side: one thread and two give the same positions."""
     script = (
         "import sys, numpy as np; sys.path.insert(0, sys.argv[2]); from test_self_collision import *\n"
         "mesh = two_sheets(0.001, n=20); model = sheet_model(mesh)\n"
