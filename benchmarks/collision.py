@@ -24,7 +24,7 @@ import numba
 import numpy as np
 from accuracy import drape_scene
 
-import clothsim.sim.self_collision as self_collision
+import clothsim.sim.self_collision as self_collision_pass
 from clothsim.io.scene import load_scene, validate_scene
 from clothsim.run import build_simulation
 from clothsim.sim.feature_contact import count_feature_crossings
@@ -106,34 +106,39 @@ def main() -> None:
 def repulsion_threads(n: int, frames: int = 45, calls: int = 60) -> tuple[int, float, float]:
     """Return (contacts at the last call, microseconds a call in one thread, in all threads) of ``_repel`` on the
     inputs of its last ``calls`` calls in crumple at n x n over ``frames`` frames, each timed from copies, best of 5."""
-    repel, captured = self_collision._repel, []
+    repel, captured = self_collision_pass._repel, []
 
     def capture(*args):
-        captured.append([np.array(a) if isinstance(a, np.ndarray) else a for a in args])
+        captured.append(copied(args))
         del captured[:-calls]
         return repel(*args)
 
-    self_collision._repel = capture
+    self_collision_pass._repel = capture
     try:
         sim = build_simulation(load_scene("crumple", [f"cloth.resolution=[{n}, {n}]", f"output.frames={frames}"]))
         for _ in simulate(sim.model, sim.state, sim.solver, frame_dt=sim.frame_dt, substeps=sim.substeps,
                           frame_count=frames):  # fmt: skip
             pass
     finally:
-        self_collision._repel = repel
+        self_collision_pass._repel = repel
     threads, best, contacts = numba.get_num_threads(), {}, 0
     for _ in range(5):
         for count in (1, threads):
             numba.set_num_threads(count)
             wall = 0.0
             for args in captured:
-                copies = [np.array(a) if isinstance(a, np.ndarray) else a for a in args]
+                copies = copied(args)
                 start = time.perf_counter()
                 contacts = repel(*copies)
                 wall += time.perf_counter() - start
             best[count] = min(best.get(count, np.inf), wall / len(captured))
     numba.set_num_threads(threads)
     return contacts, 1e6 * best[1], 1e6 * best[threads]
+
+
+def copied(args) -> list:
+    """The arguments with each array copied, so that a kernel changing them in place can be run on them again."""
+    return [np.array(a) if isinstance(a, np.ndarray) else a for a in args]
 
 
 def cotton_drape(n: int, self_collision: bool, frames: int) -> dict:
